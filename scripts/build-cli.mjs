@@ -1,0 +1,17 @@
+// Bundles the node entry points (CLI, benchmarks) so osk-sim starts fast with plain node.
+import { build } from 'esbuild';
+
+await build({
+  entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts', bench: 'scripts/bench.ts' },
+  outdir: 'dist',
+  outExtension: { '.js': '.mjs' },
+  bundle: true,
+  platform: 'node',
+  format: 'esm',
+  target: 'node20',
+  sourcemap: true,
+  logLevel: 'warning',
+  // ws's optional native helpers are not installed; ws falls back to JS.
+  external: ['bufferutil', 'utf-8-validate'],
+  banner: { js: "import { createRequire as __oskCreateRequire } from 'node:module'; const require = __oskCreateRequire(import.meta.url);" },
+});

@@ -1,0 +1,139 @@
+/** Command-line options of osk-sim. */
+export interface CliOptions {
+  input: string;
+  output: string;
+  steps?: number;
+  duration?: number;
+  sets: string[];
+  realtime: boolean;
+  quiet: boolean;
+  verbose: boolean;
+  lenient: boolean;
+  help: boolean;
+  mode: 'run' | 'console' | 'serve';
+  fast: boolean;
+  host: string;
+  port: number;
+  celestiaPort?: number;
+  allowOrigins: string[];
+}
+
+export const USAGE = `usage: osk-sim INPUT.xml OUTPUT.txt [options]
+
+Runs an OpenSimKit input file and writes the OSK result table.
+
+  --steps N              run N steps, then stop (final row and footer)
+  --duration SECONDS     run for this much simulated time
+  --set M.VAR=VALUE      set a variable as if it stood in the XML (before init);
+                         arrays: M.VAR[i]=V or M.VAR="v1 v2 ..."; repeatable
+  --realtime             pace steps by the input's timeHandler interval
+  --lenient              unknown variables in the input are warnings, not errors
+  --quiet                no warnings, no progress, no summary
+  --verbose              also print the simulator's info messages
+  --console              read commands from stdin while running (end of input = shutdown)
+  --serve                run as a server: WebSocket commands and OSKPacket telemetry
+    --host H             address to bind (default 127.0.0.1)
+    --port P             WebSocket port (default 1500)
+    --celestia-port P    also stream position/attitude lines for Celestia on TCP port P
+    --allow-origin URL   browser origin allowed to connect (repeatable)
+  --fast                 with --console/--serve: ignore the input's interval
+  -h, --help             this text
+`;
+
+export function parseArgs(argv: readonly string[]): CliOptions {
+  const files: string[] = [];
+  const o: Omit<CliOptions, 'input' | 'output'> = {
+    sets: [],
+    realtime: false,
+    quiet: false,
+    verbose: false,
+    lenient: false,
+    help: false,
+    mode: 'run',
+    fast: false,
+    host: '127.0.0.1',
+    port: 1500,
+    allowOrigins: [],
+  };
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i]!;
+    const value = (): string => {
+      const v = argv[++i];
+      if (v === undefined) throw new Error(`${a} needs a value`);
+      return v;
+    };
+    switch (a) {
+      case '--steps':
+        o.steps = wholeNumber(a, value());
+        break;
+      case '--duration':
+        o.duration = positiveNumber(a, value());
+        break;
+      case '--set':
+        o.sets.push(value());
+        break;
+      case '--realtime':
+        o.realtime = true;
+        break;
+      case '--quiet':
+        o.quiet = true;
+        break;
+      case '--verbose':
+        o.verbose = true;
+        break;
+      case '--lenient':
+        o.lenient = true;
+        break;
+      case '--console':
+        o.mode = 'console';
+        break;
+      case '--serve':
+        o.mode = 'serve';
+        break;
+      case '--fast':
+        o.fast = true;
+        break;
+      case '--host':
+        o.host = value();
+        break;
+      case '--port':
+        o.port = port(a, value());
+        break;
+      case '--celestia-port':
+        o.celestiaPort = port(a, value());
+        break;
+      case '--allow-origin':
+        o.allowOrigins.push(value());
+        break;
+      case '-h':
+      case '--help':
+        o.help = true;
+        break;
+      default:
+        if (a.startsWith('--set=')) o.sets.push(a.slice(6));
+        else if (a.startsWith('-') && a !== '-') throw new Error(`unknown option ${a}`);
+        else files.push(a);
+    }
+  }
+  if (o.help) return { ...o, input: '', output: '' };
+  if (files.length !== 2) throw new Error(`expected INPUT.xml and OUTPUT.txt, got ${files.length} file argument(s)`);
+  if (o.steps !== undefined && o.duration !== undefined) throw new Error('give --steps or --duration, not both');
+  return { ...o, input: files[0]!, output: files[1]! };
+}
+
+function wholeNumber(flag: string, v: string): number {
+  if (!/^\d+$/.test(v)) throw new Error(`${flag} takes a whole number, not "${v}"`);
+  return Number(v);
+}
+
+function positiveNumber(flag: string, v: string): number {
+  const n = Number(v);
+  if (v.trim() === '' || !Number.isFinite(n) || n < 0) throw new Error(`${flag} takes a number of seconds ≥ 0, not "${v}"`);
+  return n;
+}
+
+function port(flag: string, v: string): number {
+  const n = wholeNumber(flag, v);
+  if (n > 65535) throw new Error(`${flag} takes a port number 0..65535, not "${v}"`);
+  return n;
+}

@@ -1,0 +1,256 @@
+/**
+ * A loaded simulation stepped exactly as OSK 3.7's SeqModSim: time steps in alphabetical
+ * model order, provider/subscriber copies, regulation steps, the mesh iteration, the clock
+ * update, then the table row and the telemetry frame.
+ */
+import { readOskXml } from './xml-reader.js';
+import { buildSystem, type BuiltSystem, type LoggedColumn } from './build.js';
+import { OskRunError } from './errors.js';
+import { SimLog } from './log.js';
+import type { Model } from './model.js';
+import { TableWriter, type TableColumn } from './table-writer.js';
+import type { InstanceRegistry, SimState, SimulationApi, TableColumnInfo, TelemetryFrame } from './simulation-types.js';
+import type { SimConfig } from './config.js';
+
+export const PROGRAM_NAME = 'osk-web 0.1.0 (OpenSimKit 3.7 compatible)';
+
+export interface LoadOptions {
+  readonly sets?: readonly string[];
+  readonly lenient?: boolean;
+  readonly log?: SimLog;
+  readonly programName?: string;
+  /** Wall clock in ms for the table's start/end lines (injectable for reproducible files). */
+  readonly now?: () => number;
+  /** Line ending of the result table; OSK writes the platform's. */
+  readonly newline?: '\n' | '\r\n';
+}
+
+export function loadSimulation(xmlText: string, file: string, options: LoadOptions = {}): Simulation {
+  return new Simulation(readOskXml(xmlText, file), options);
+}
+
+type Fields = Record<string, unknown>;
+
+interface FiniteCheck {
+  readonly model: string;
+  readonly field: string;
+  readonly target: Fields;
+  readonly isArray: boolean;
+}
+
+export class Simulation implements SimulationApi {
+  readonly file: string;
+  readonly log: SimLog;
+  readonly columns: readonly TableColumnInfo[];
+  readonly system: BuiltSystem;
+  private _state: SimState = 'NOT_RUNNING';
+  private _steps = 0;
+  /** OSK's `time`: start-of-step epoch seconds, accumulated by += dt as the Java loop does. */
+  private simTime = 0;
+  private readonly dt: number;
+  private readonly table: TableWriter;
+  private readonly frameListeners: ((f: TelemetryFrame) => void)[] = [];
+  private readonly tableListeners: ((chunk: string) => void)[] = [];
+  private readonly finiteChecks: FiniteCheck[];
+  private readonly logged: readonly LoggedColumn[];
+  /** Values of the last finite state, written as the end row when a state turns non-finite. */
+  private frameValues: Float64Array;
+  private lastFiniteValues: Float64Array;
+  private lastFiniteTimeMs = 0;
+  private frozen = false;
+
+  constructor(config: SimConfig, options: LoadOptions = {}) {
+    this.file = config.file;
+    this.log = options.log ?? new SimLog();
+    this.system = buildSystem(config, { sets: options.sets ?? [], lenient: options.lenient ?? false, log: this.log });
+    this.logged = this.system.columns;
+    this.columns = this.logged.map((c) => (c.spec.unit === undefined ? { header: c.header, model: c.model, variable: c.variable } : { header: c.header, model: c.model, variable: c.variable, unit: c.spec.unit }));
+    this.dt = this.system.time.stepSize / 1000;
+    this.frameValues = new Float64Array(this.logged.length);
+    this.lastFiniteValues = new Float64Array(this.logged.length);
+    this.finiteChecks = collectFiniteChecks(this.system.models);
+
+    const lo = config.logOutput;
+    const k = this.system.kernel;
+    const tableColumns: TableColumn[] = this.logged.map((c, i) => ({
+      header: c.header,
+      format: c.format,
+      javaType: c.spec.type as TableColumn['javaType'],
+      read: () => (this.frozen && isNumeric(c) ? fromFrame(c, this.lastFiniteValues[i]!) : c.target[c.variable]) as number | string | boolean | null,
+    }));
+    this.table = new TableWriter(
+      {
+        delimiter: lo?.delimiter ?? '\\t',
+        alignHeader: lo?.alignHeader ?? false,
+        factor: lo?.factor ?? 1,
+        systemDescription: k.systemDescription,
+        caseDescription: k.caseDescription,
+        noteDescription: k.noteDescription,
+        programName: options.programName ?? PROGRAM_NAME,
+        newline: options.newline ?? '\n',
+        now: options.now ?? Date.now,
+        write: (chunk) => {
+          for (const l of this.tableListeners) l(chunk);
+        },
+      },
+      tableColumns,
+      () => (this.frozen ? this.lastFiniteTimeMs : this.system.time.simulatedMissionTime),
+    );
+  }
+
+  get time() {
+    return this.system.time;
+  }
+  get instances(): InstanceRegistry {
+    return this.system.instances;
+  }
+  get state(): SimState {
+    return this._state;
+  }
+  get steps(): number {
+    return this._steps;
+  }
+
+  onFrame(listener: (frame: TelemetryFrame) => void): () => void {
+    return subscribe(this.frameListeners, listener);
+  }
+  onTable(listener: (chunk: string) => void): () => void {
+    return subscribe(this.tableListeners, listener);
+  }
+
+  read(instance: string, variable: string): unknown {
+    const inst = this.instances.get(instance);
+    if (!inst) throw new Error(`The instance "${instance}" is unknown!`);
+    if (!(variable in inst.variables)) throw new Error(`The field "${variable}" does not exist in class "${inst.className}"!`);
+    return (inst.target as Fields)[variable];
+  }
+
+  start(): void {
+    if (this._state !== 'NOT_RUNNING') throw new Error(`cannot start: the simulation is ${this._state}`);
+    this._state = 'RUNNING';
+    this.simTime = this.system.time.getSimulatedMissionTimeAsDouble();
+    this.log.info('Starting simulation...', 'SimKernel');
+    this.table.writeHeader();
+    this.log.info('Initial system boundary condition iteration...', 'SimKernel');
+    // OSK 3.7: a failed initial iteration skips the first row but does not stop the run.
+    if (this.iterateMeshes()) this.table.writeFirstRow();
+    this.emitFrame();
+  }
+
+  step(): void {
+    if (this._state !== 'RUNNING') throw new Error(`cannot step: the simulation is ${this._state}`);
+    const time = this.simTime;
+    const dt = this.dt;
+    for (const m of this.system.timeStepModels) {
+      if (m.timeStep(time, dt) !== 0) this.fail(`Model '${m.name}' - timestep error! time: ${time}`, m.name);
+    }
+    this.system.providerSubscriber.calc();
+    for (const m of this.system.regulStepModels) {
+      if (m.regulStep() !== 0) this.fail(`Model '${m.name}' - regulation step error!`, m.name);
+    }
+    if (!this.iterateMeshes()) this.fail('Mesh iteration failed.');
+    this.system.time.update();
+    this._steps++;
+    this.checkFinite();
+    this.table.afterStep();
+    this.simTime = time + dt;
+    this.emitFrame();
+  }
+
+  pause(): void {
+    if (this._state === 'RUNNING') this._state = 'PAUSED';
+  }
+  resume(): void {
+    if (this._state === 'PAUSED') this._state = 'RUNNING';
+  }
+
+  finish(): void {
+    if (this._state === 'FINISHED') return;
+    if (this._state === 'NOT_RUNNING') this.table.writeHeader();
+    this.table.writeEnd();
+    this._state = 'FINISHED';
+    this.log.info('Computation finished.', 'SimKernel');
+  }
+
+  /** Mesh passes of the last iteration, per top mesh (diagnostics). */
+  meshPasses(): number[] {
+    return this.system.topMeshes.map((m) => m.lastPasses);
+  }
+
+  private iterateMeshes(): boolean {
+    for (const mesh of this.system.topMeshes) if (mesh.iterationStep() === 1) return false;
+    return true;
+  }
+
+  private fail(message: string, model?: string, variable?: string): never {
+    this.log.error(message, model ?? 'SimKernel');
+    this.finish();
+    throw new OskRunError(message, model, variable);
+  }
+
+  private checkFinite(): void {
+    for (const c of this.finiteChecks) {
+      const v = c.target[c.field];
+      if (c.isArray) {
+        const arr = v as number[];
+        for (let i = 0; i < arr.length; i++) {
+          if (!Number.isFinite(arr[i])) this.failNonFinite(c, `${c.field}[${i}]`, arr[i]!);
+        }
+      } else if (!Number.isFinite(v)) {
+        this.failNonFinite(c, c.field, v as number);
+      }
+    }
+  }
+
+  private failNonFinite(c: FiniteCheck, what: string, value: number): never {
+    this.frozen = true;
+    this.fail(`Model '${c.model}': variable ${what} became ${value} in step ${this._steps}; run stopped, the table ends with the last finite state (step ${this._steps - 1}).`, c.model, what);
+  }
+
+  private emitFrame(): void {
+    const values = this.frameValues;
+    const cols = this.logged;
+    for (let i = 0; i < cols.length; i++) values[i] = toFrameNumber(cols[i]!.target[cols[i]!.variable]);
+    const timeMs = this.system.time.simulatedMissionTime;
+    // Double buffer: the previous frame's values become the fallback for a non-finite step.
+    this.frameValues = this.lastFiniteValues;
+    this.lastFiniteValues = values;
+    this.lastFiniteTimeMs = timeMs;
+    if (this.frameListeners.length === 0) return;
+    const frame: TelemetryFrame = { step: this._steps, timeMs, values };
+    for (const l of this.frameListeners) l(frame);
+  }
+}
+
+function subscribe<T>(list: T[], item: T): () => void {
+  list.push(item);
+  return () => {
+    const i = list.indexOf(item);
+    if (i >= 0) list.splice(i, 1);
+  };
+}
+
+function isNumeric(c: LoggedColumn): boolean {
+  return c.spec.type !== 'String';
+}
+
+function fromFrame(c: LoggedColumn, v: number): number | boolean {
+  return c.spec.type === 'boolean' ? v !== 0 : v;
+}
+
+function toFrameNumber(v: unknown): number {
+  return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
+}
+
+function collectFiniteChecks(models: readonly Model[]): FiniteCheck[] {
+  const checks: FiniteCheck[] = [];
+  for (const m of models) {
+    const d = (m.constructor as unknown as { descriptor: { variables: Record<string, { type: string }> } }).descriptor;
+    for (const [field, spec] of Object.entries(d.variables)) {
+      if (spec.type === 'double' || spec.type === 'double[]') {
+        checks.push({ model: m.name, field, target: m as unknown as Fields, isArray: spec.type === 'double[]' });
+      }
+    }
+  }
+  return checks;
+}

@@ -1,0 +1,95 @@
+/**
+ * OSKGravityModel ("23_Environment", digest §3.4): JGM-3 spherical-harmonics gravity at the
+ * structure's ECI position, with JAT's Earth orientation for the step's start time. Publishes
+ * gravAcceleration = [|g|, ĝx, ĝy, ĝz] (ECI), updated in place so subscribers that share the
+ * array through the provider/subscriber table see each new value at once.
+ */
+import { Model, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import { JGM3_GRV } from '../../data/jgm3-grv.js';
+import { parseGrv, type GrvFile } from '../../physics/grv-file.js';
+import { JatGravityModel } from '../../physics/jat-gravity.js';
+import { JatEarthRef, JatTime } from '../../physics/jat-earth-ref.js';
+import { zeroMat3 } from '../../physics/mat3.js';
+
+/** MJD of 1970-01-01T00:00Z: with it MJD_UTC is the mission time itself. */
+export const UNIX_EPOCH_MJD = 40587;
+
+let jgm3: GrvFile | undefined;
+/** JGM3.grv, parsed once and shared by all instances (read-only). */
+function jgm3Field(): GrvFile {
+  return (jgm3 ??= parseGrv(JGM3_GRV, 'JGM3.grv'));
+}
+
+export class OSKGravityModel extends Model {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.environment.OSKGravityModel',
+    type: 'OSKGravity1',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {},
+    variables: {
+      order: { type: 'int', access: 'manipulatable' },
+      degree: { type: 'int', access: 'manipulatable' },
+      scPositionECI: { type: 'double[]', access: 'manipulatable', unit: 'm', length: 3 },
+      timeOriginMJD: { type: 'double', access: 'manipulatable', unit: 'd' },
+      gravAcceleration: { type: 'double[]', access: 'readable', unit: 'm/s^2', length: 4 },
+    },
+    summary: 'JGM-3 spherical-harmonics gravity (JAT) at the structure position',
+  };
+
+  order = 0;
+  degree = 0;
+  scPositionECI: number[] = [0, 0, 0];
+  /**
+   * MJD (UTC) that mission time 0 (the Unix epoch) maps to; read by init().
+   * OSK 3.7 quirk: JAT's Time() took the wall-clock date at load (with the day of the week as the
+   * day of the month) as this origin; the reference tables need 56114.54898148148. The default,
+   * 40587, orients the Earth for the simulated date itself.
+   */
+  timeOriginMJD = UNIX_EPOCH_MJD;
+  gravAcceleration: number[] = [0, 0, 0, 0];
+
+  /** JAT objects, named as the Java fields in the traces. */
+  convertedMissionTime = new JatTime(UNIX_EPOCH_MJD);
+  earthReference = new JatEarthRef(this.convertedMissionTime);
+  gravityModel: JatGravityModel | null = null;
+  eci2ECEFMatrix = zeroMat3();
+  /** The last acceleration, as a unit vector after timeStep (JAT's array, divided in place). */
+  gravityVector: number[] = [0, 0, 0];
+  scPositionVector: number[] = [0, 0, 0];
+
+  override init(): void {
+    this.convertedMissionTime = new JatTime(this.timeOriginMJD);
+    this.earthReference = new JatEarthRef(this.convertedMissionTime);
+    // JAT's GravityModel(n_desired, m_desired): OSK passes `order` as the degree argument.
+    try {
+      this.gravityModel = new JatGravityModel(this.order, this.degree, jgm3Field());
+    } catch (e) {
+      throw new Error(`Model '${this.name}': JGM3.grv, ${(e as Error).message}`);
+    }
+    this.gravAcceleration.fill(0, 0, 4);
+  }
+
+  override timeStep(): number {
+    const p = this.scPositionECI;
+    // Before the first provider/subscriber copy the position is (0, 0, 0): no gravity yet.
+    if (p[0] === 0 && p[1] === 0 && p[2] === 0) return STEP_OK;
+    const model = this.gravityModel;
+    if (!model) throw new Error(`Model '${this.name}': timeStep before init`);
+    for (let i = 0; i < 3; i++) this.scPositionVector[i] = p[i]!;
+    this.convertedMissionTime.update(this.ctx.time.getSimulatedMissionTimeAsDouble());
+    this.eci2ECEFMatrix = this.earthReference.eci2ecef(this.convertedMissionTime);
+    const a = model.gravity(this.scPositionVector, this.eci2ECEFMatrix, this.gravityVector);
+    const mag = Math.sqrt(0.0 + a[0]! * a[0]! + a[1]! * a[1]! + a[2]! * a[2]!);
+    for (let i = 0; i < 3; i++) a[i] = a[i]! / mag;
+    const g = this.gravAcceleration;
+    g[0] = mag;
+    g[1] = a[0]!;
+    g[2] = a[1]!;
+    g[3] = a[2]!;
+    return STEP_OK;
+  }
+}

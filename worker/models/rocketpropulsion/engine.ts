@@ -1,0 +1,274 @@
+/**
+ * Engine: bipropellant rocket engine (digest §2.12). Thrust = ṁ·c*·η_c*·cf·η_cf with c* and κ
+ * as polynomials of the mixture ratio, the nozzle exit pressure from an isentropic area-ratio
+ * equation (Newton iteration) and the ambient pressure from the NASA atmosphere fit.
+ */
+import { Model, NO_BOUNDARY, STEP_AGAIN, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import type { FluidPort } from '../../kernel/ports.js';
+import { nasaAtmosphere } from '../../physics/atmosphere.js';
+import { javaPow } from '../../physics/java-pow.js';
+
+/** OSK's GLoad.load(): a constant 9.81 m/s². */
+const G_LOAD = 9.81;
+// OSK 3.7 quirk: localtime gains 0.5 per time step whatever the step size (a step counter).
+const LOCALTIME_PER_STEP = 0.5;
+// OSK 3.7 quirk: with a zero fuel or oxidizer inflow the engine reports 100 N of thrust.
+export const ENGINE_OFF_THRUST = 100.0;
+// OSK 3.7 quirk: flow separation (Summerfield, pe < 0.4·pa) forces cf = 1 instead of a reduced cf.
+const FLOW_SEPARATION_CF = 1.0;
+const SUMMERFIELD_RATIO = 0.4;
+/** Inflow change [kg/s] below which the mesh iteration counts as converged. */
+const FLOW_TOLERANCE = 0.005;
+/** Newton start value and fallback for pe [Pa]; the iteration works on x = pe/pc. */
+const NEWTON_START_PE = 1e3;
+const NEWTON_FALLBACK_PE = 1e2;
+const NEWTON_TOLERANCE = 0.00001;
+const NEWTON_MAX_ITER = 100;
+
+/** Characteristic velocity [m/s] of the mixture (CEA fit for ~20 bar chamber pressure). */
+function characteristicVelocity(of: number): number {
+  return (
+    -0.1481 * javaPow(of, 6) +
+    4.3126 * javaPow(of, 5) -
+    50.87 * javaPow(of, 4) +
+    309.5 * javaPow(of, 3) -
+    1011.1 * javaPow(of, 2) +
+    1549.9 * of +
+    880.12
+  );
+}
+
+/** Isentropic exponent of the combustion gas. */
+function isentropicExponent(of: number): number {
+  return (
+    -7e-7 * javaPow(of, 6) -
+    0.0001 * javaPow(of, 5) +
+    0.0034 * javaPow(of, 4) -
+    0.0324 * javaPow(of, 3) +
+    0.1493 * javaPow(of, 2) -
+    0.3251 * of +
+    1.5081
+  );
+}
+
+/**
+ * dF/dx of the area-ratio residual F(x) = ε/t1 − x^(−1/κ)·(1 − x^((κ−1)/κ))^(−1/2).
+ * OSK 3.7 quirk: the constant ε/t1 is added to the derivative (it should vanish). It is small
+ * against the true slope at the reference's operating point, so Newton still converges.
+ */
+function areaRatioResidualSlope(x: number, k: number, spuriousTerm: number): number {
+  const u = 1 - javaPow(x, (k - 1) / k);
+  const first = (-1 / k) * javaPow(x, -1 - 1 / k) * javaPow(u, -0.5);
+  return (
+    spuriousTerm -
+    first +
+    javaPow(x, -1 / k) * (-((k - 1) / (2 * k)) * javaPow(x, (k - 1) / k - 1) * javaPow(u, -1.5))
+  );
+}
+
+export class Engine extends Model {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.Engine',
+    type: 'Engine',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {
+      inputPortFuel: { type: 'PureLiquidPort', direction: 'in' },
+      inputPortOxidizer: { type: 'PureLiquidPort', direction: 'in' },
+    },
+    variables: {
+      referenceForce: { type: 'double', access: 'manipulatable', unit: 'N' },
+      ingnitionFuelFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      ingnitionOxidizerFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      alt: { type: 'double', access: 'manipulatable', unit: 'm' },
+      ISP: { type: 'double', access: 'readable', unit: 's' },
+      pin0: { type: 'double', access: 'readable', unit: 'Pa' },
+      tin0: { type: 'double', access: 'readable', unit: 'K' },
+      pin1: { type: 'double', access: 'readable', unit: 'Pa' },
+      tin1: { type: 'double', access: 'readable', unit: 'K' },
+      mfin0: { type: 'double', access: 'readable', unit: 'kg/s' },
+      mfin1: { type: 'double', access: 'readable', unit: 'kg/s' },
+      requestedFuelFlow: { type: 'double', access: 'readable', unit: 'kg/s' },
+      requestedOxFlow: { type: 'double', access: 'readable', unit: 'kg/s' },
+      thrust: { type: 'double', access: 'readable', unit: 'N' },
+      OF: { type: 'double', access: 'readable' },
+      localtime: { type: 'double', access: 'readable' },
+      Ta: { type: 'double', access: 'readable', unit: '°C' },
+      pa: { type: 'double', access: 'readable', unit: 'Pa' },
+      rhoa: { type: 'double', access: 'readable', unit: 'kg/m^3' },
+      cstar: { type: 'double', access: 'readable', unit: 'm/s' },
+      cf: { type: 'double', access: 'readable' },
+      areaRatio: { type: 'double', access: 'readable' },
+      etaCstar: { type: 'double', access: 'readable' },
+      etaCf: { type: 'double', access: 'readable' },
+      thrustVector: { type: 'double[]', access: 'readable', unit: 'N', length: 4 },
+      pc: { type: 'double', access: 'readable', unit: 'Pa' },
+      pe: { type: 'double', access: 'readable', unit: 'Pa' },
+      k: { type: 'double', access: 'readable' },
+    },
+    summary: 'Bipropellant rocket engine (thrust from c*, cf and the propellant inflows)',
+  };
+
+  referenceForce = 0;
+  ingnitionFuelFlow = 0;
+  ingnitionOxidizerFlow = 0;
+  alt = 0;
+  ISP = 0;
+  pin0 = 0;
+  tin0 = 0;
+  pin1 = 0;
+  tin1 = 0;
+  mfin0 = 0;
+  mfin1 = 0;
+  requestedFuelFlow = 0;
+  requestedOxFlow = 0;
+  thrust = 0;
+  OF = 0;
+  localtime = 0;
+  Ta = 0;
+  pa = 0;
+  rhoa = 0;
+  cstar = 0;
+  cf = 0;
+  areaRatio = 100.0;
+  etaCstar = 0.94;
+  etaCf = 0.99;
+  /**
+   * [thrust, direction x, y, z] in the body frame. Always written element-wise: the
+   * provider/subscriber table hands this very array to the structure (digest §1.5).
+   */
+  readonly thrustVector: number[] = [0, 0, 0, 0];
+  pc = 0;
+  pe = 0;
+  k = 0;
+  inputPortFuel!: FluidPort;
+  inputPortOxidizer!: FluidPort;
+
+  override init(): void {
+    this.localtime = 0.0;
+    const v = this.thrustVector;
+    v[0] = 0;
+    v[1] = 1;
+    v[2] = 0;
+    v[3] = 0;
+  }
+
+  override timeStep(_time: number, _dt: number): number {
+    this.localtime += LOCALTIME_PER_STEP;
+    this.mfin0 = this.inputPortFuel.massflow;
+    this.mfin1 = this.inputPortOxidizer.massflow;
+    // The demand the next backward pass passes upstream.
+    this.requestedFuelFlow = this.mfin0;
+    this.requestedOxFlow = this.mfin1;
+
+    if (this.mfin0 === 0.0 || this.mfin1 === 0.0) {
+      this.thrust = ENGINE_OFF_THRUST;
+      this.OF = 1.0;
+      this.cstar = 0.0;
+      this.cf = 0.0;
+      this.writeThrustVector();
+      return STEP_OK;
+    }
+
+    if (!nasaAtmosphere(this.alt, this)) {
+      this.ctx.log.error('Engine: Negative altitude', this.name);
+      return STEP_AGAIN; // OSK returns -1 here
+    }
+
+    this.OF = this.mfin1 / this.mfin0;
+    // The chamber pressure is taken as the mean of the two inlet pressures.
+    this.pin0 = this.inputPortFuel.pressure;
+    this.pin1 = this.inputPortOxidizer.pressure;
+    this.pc = 0.5 * (this.pin0 + this.pin1);
+    this.cstar = characteristicVelocity(this.OF);
+    const k = (this.k = isentropicExponent(this.OF));
+    this.pe = this.newton(k, this.areaRatio, this.pc);
+
+    if (this.pe < SUMMERFIELD_RATIO * this.pa) {
+      this.ctx.log.debug('Engine: Flow separation in nozzle. Thrust value is not realistic', this.name);
+      this.cf = FLOW_SEPARATION_CF;
+    } else {
+      this.cf =
+        javaPow(
+          ((2 * k * k) / (k - 1)) *
+            javaPow(2 / (k + 1), (k + 1) / (k - 1)) *
+            (1 - javaPow(this.pe / this.pc, (k - 1) / k)),
+          0.5,
+        ) +
+        ((this.pe - this.pa) * this.areaRatio) / this.pc;
+    }
+
+    this.thrust = (this.mfin0 + this.mfin1) * this.cstar * this.etaCstar * this.cf * this.etaCf;
+    this.ISP = (this.cstar * this.etaCstar * this.cf * this.etaCf) / G_LOAD;
+    this.writeThrustVector();
+    return STEP_OK;
+  }
+
+  /**
+   * Nozzle exit pressure [Pa] for exponent k, area ratio ε and chamber pressure pc, by Newton's
+   * method on x = pe/pc (isentropic 1-D flow). Also stores it in `pe`, as OSK does.
+   */
+  newton(k: number, areaRatio: number, pc: number): number {
+    // t1 is constant; OSK evaluates it inside the loop with the same result.
+    const t1 = javaPow(2 / (k + 1), 1 / (k - 1)) * javaPow((k + 1) / (k - 1), -0.5);
+    const spuriousTerm = areaRatio / t1;
+    let x = NEWTON_START_PE / pc;
+    let prev = 0.0;
+    let i = 0;
+    while (Math.abs(prev - x) > NEWTON_TOLERANCE || i === 0) {
+      i += 1;
+      prev = x;
+      const f = areaRatio / t1 - javaPow(prev, -1 / k) * javaPow(1 - javaPow(prev, (k - 1) / k), -0.5);
+      x = prev - f / areaRatioResidualSlope(prev, k, spuriousTerm);
+      if (i >= NEWTON_MAX_ITER || x < 0.0) {
+        x = NEWTON_FALLBACK_PE / pc;
+        this.ctx.log.debug('Engine: Iteration for nozzle exit pressure, no solution found', this.name);
+        break;
+      }
+    }
+    this.pe = x * pc;
+    return this.pe;
+  }
+
+  override iterationStep(): number {
+    const fuel = this.inputPortFuel;
+    const ox = this.inputPortOxidizer;
+    this.pin0 = fuel.pressure;
+    this.tin0 = fuel.temperature;
+    this.mfin0 = fuel.massflow;
+    this.pin1 = ox.pressure;
+    this.tin1 = ox.temperature;
+    this.mfin1 = ox.massflow;
+    if (
+      Math.abs(this.mfin0 - this.requestedFuelFlow) < FLOW_TOLERANCE &&
+      Math.abs(this.mfin1 - this.requestedOxFlow) < FLOW_TOLERANCE
+    ) {
+      return STEP_OK;
+    }
+    // Demand the flows just received and ask the mesh for another pass.
+    this.requestedFuelFlow = this.mfin0;
+    this.requestedOxFlow = this.mfin1;
+    return STEP_AGAIN;
+  }
+
+  override backIterStep(): number {
+    if (this.localtime === 0.0) {
+      this.requestedFuelFlow = this.ingnitionFuelFlow;
+      this.requestedOxFlow = this.ingnitionOxidizerFlow;
+    }
+    this.inputPortFuel.setBoundary('Fuel', NO_BOUNDARY, NO_BOUNDARY, this.requestedFuelFlow);
+    this.inputPortOxidizer.setBoundary('Oxidizer', NO_BOUNDARY, NO_BOUNDARY, this.requestedOxFlow);
+    return STEP_OK;
+  }
+
+  private writeThrustVector(): void {
+    const v = this.thrustVector;
+    v[0] = this.thrust;
+    v[1] = 1;
+    // OSK 3.7 quirk: OSK writes index 2 twice and never index 3, which keeps its last value.
+    v[2] = 0;
+  }
+}

@@ -1,0 +1,116 @@
+/**
+ * FilterT1: helium filter (digest §2.5). Pressure loss linear in the mass flow; heat exchange
+ * with the housing, gas properties taken at mid-filter pressure.
+ */
+import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+
+/**
+ * OSK 3.7 quirk: the time step divides the housing heat flow by 10 (as for one pipe segment),
+ * the iteration does not, so heat given to the gas and heat taken from the housing differ.
+ */
+const HOUSING_HEAT_DIVISOR_TIMESTEP = 10;
+
+export class FilterT1 extends GasLineElement {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.FilterT1',
+    type: 'FilterT1',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {
+      inputPort: { type: 'PureGasPort', direction: 'in' },
+      outputPort: { type: 'PureGasPort', direction: 'out' },
+    },
+    variables: {
+      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
+      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      specificMass: { type: 'double', access: 'manipulatable', unit: 'kg/m' },
+      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
+      temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
+      referencePressureLoss: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
+      referenceMassFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      pin: { type: 'double', access: 'readable', unit: 'Pa' },
+      tin: { type: 'double', access: 'readable', unit: 'K' },
+      mfin: { type: 'double', access: 'readable', unit: 'kg/s' },
+      pout: { type: 'double', access: 'readable', unit: 'Pa' },
+      tout: { type: 'double', access: 'readable', unit: 'K' },
+      ...UP_BACKITER_VARIABLES,
+    },
+    summary: 'Helium filter with linear pressure loss',
+  };
+
+  innerDiameter = 0;
+  length = 0;
+  specificMass = 0;
+  specificHeatCapacity = 0;
+  /** Housing temperature [K]. */
+  temperature = 0;
+  referencePressureLoss = 0;
+  referenceMassFlow = 0;
+  pin = 0;
+  tin = 0;
+  mfin = 0;
+  pout = 0;
+  tout = 0;
+  qHFlow = 0;
+  alfa = 0;
+  /** Housing mass [kg]. */
+  mass = 0;
+
+  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+
+  override init(): void {
+    this.qHFlow = 0.0;
+    this.mass = this.specificMass * this.length;
+    // OSK 3.7 quirk: repeated init() multiplies the pressure loss by 1e5 again.
+    this.referencePressureLoss = this.referencePressureLoss * 1e5;
+  }
+
+  private readInlet(): string | null {
+    const p = this.inputPort;
+    this.pin = p.pressure;
+    this.tin = p.temperature;
+    this.mfin = p.massflow;
+    return p.fluid;
+  }
+
+  /** Housing-to-gas heat flow [W] at gas temperature tGas. */
+  private housingHeat(tGas: number): number {
+    return this.alfa * Math.PI * this.innerDiameter * this.length * (this.temperature - tGas);
+  }
+
+  override timeStep(_time: number, dt: number): number {
+    this.readInlet();
+    if (this.mfin <= MIN_FLOW) return STEP_OK;
+    this.qHFlow = this.housingHeat(this.tin) / HOUSING_HEAT_DIVISOR_TIMESTEP;
+    this.temperature = this.temperature - (this.qHFlow * dt) / (this.mass * this.specificHeatCapacity);
+    return STEP_OK;
+  }
+
+  override iterationStep(): number {
+    const fluid = this.readInlet();
+    if (this.mfin <= MIN_FLOW) {
+      this.pout = this.pin;
+      this.tout = this.tin;
+      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+      return STEP_OK;
+    }
+    const d = this.innerDiameter;
+    const dp = (this.referencePressureLoss * this.mfin) / this.referenceMassFlow;
+    const he = helium(this.pin - dp / 2, this.tin, this.gas);
+    const v = (this.mfin * 4) / (d * d * Math.PI * he.rho);
+    this.alfa = gasWallAlpha((v * d) / he.nue, he, d, this.length, this.ctx.log, this.name);
+    this.qHFlow = this.housingHeat(this.tin);
+    const dT = this.qHFlow / (this.mfin * CP_HELIUM);
+    if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);
+    this.pout = this.pin - dp;
+    this.tout = this.tin + dT;
+    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    return STEP_OK;
+  }
+}

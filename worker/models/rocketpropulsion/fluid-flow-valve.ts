@@ -1,0 +1,136 @@
+/**
+ * FluidFlowValve: liquid flow control valve (digest §2.9). The flow is the reference flow times
+ * the control signal; the pressure drop is linear in the flow.
+ */
+import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import type { AnalogPort, FluidPort } from '../../kernel/ports.js';
+import { demandMassflow, rejectsBoundaryDemand } from './gas-boundary.js';
+
+// OSK 3.7 quirk: the pressure drop divides by a hard-coded 5.0 [kg/s], not by referenceMassFlow.
+export const PRESSURE_LOSS_REFERENCE_FLOW = 5.0;
+// OSK 3.7 quirk: localtime gains 0.5 per time step whatever the step size (a step counter).
+const LOCALTIME_PER_STEP = 0.5;
+/** Inflow [kg/s] at or below which the valve counts as dry. */
+const NO_FLOW = 1e-6;
+const BAR_TO_PA = 1e5;
+
+export class FluidFlowValve extends Model {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.FluidFlowValve',
+    type: 'FluidFlowValve',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {
+      inputPort: { type: 'PureLiquidPort', direction: 'in' },
+      outputPort: { type: 'PureLiquidPort', direction: 'out' },
+      controlPort: { type: 'AnalogPort', direction: 'in' },
+    },
+    variables: {
+      massflow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      referencePressureLoss: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
+      referenceMassFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      fluid: { type: 'String', access: 'readable' },
+      pin: { type: 'double', access: 'readable', unit: 'Pa' },
+      tin: { type: 'double', access: 'readable', unit: 'K' },
+      mfin: { type: 'double', access: 'readable', unit: 'kg/s' },
+      pout: { type: 'double', access: 'readable', unit: 'Pa' },
+      tout: { type: 'double', access: 'readable', unit: 'K' },
+      mfout: { type: 'double', access: 'readable', unit: 'kg/s' },
+      localtime: { type: 'double', access: 'readable' },
+      controlValue: { type: 'double', access: 'readable' },
+      DP: { type: 'double', access: 'readable', unit: 'Pa' },
+    },
+    summary: 'Liquid flow control valve (flow = reference flow x control signal)',
+  };
+
+  massflow = 0;
+  referencePressureLoss = 0;
+  referenceMassFlow = 0;
+  fluid: string | null = null;
+  pin = 0;
+  tin = 0;
+  mfin = 0;
+  pout = 0;
+  tout = 0;
+  mfout = 0;
+  localtime = 0;
+  controlValue = 0;
+  DP = 0;
+  inputPort!: FluidPort;
+  outputPort!: FluidPort;
+  controlPort!: AnalogPort;
+
+  override init(): void {
+    this.massflow = 0.0;
+    this.localtime = 0.0;
+    // OSK 3.7 quirk: repeated init() multiplies the pressure by 1e5 again.
+    this.referencePressureLoss *= BAR_TO_PA;
+  }
+
+  override timeStep(_time: number, _dt: number): number {
+    this.readInputs();
+    if (this.mfin > NO_FLOW) {
+      this.massflow = this.commandedFlow();
+      this.DP = this.pressureLoss(this.massflow);
+      this.writeOutput(this.pin - this.DP, this.massflow);
+    }
+    this.localtime += LOCALTIME_PER_STEP;
+    return STEP_OK;
+  }
+
+  override iterationStep(): number {
+    this.readInputs();
+    this.massflow = this.commandedFlow();
+    if (this.mfin <= NO_FLOW) {
+      this.writeOutput(this.pin, this.mfin);
+      return STEP_OK;
+    }
+    // Unlike the time step, the drop here follows the actual inflow.
+    this.DP = this.pressureLoss(this.mfin);
+    this.writeOutput(this.pin - this.DP, this.massflow);
+    return STEP_OK;
+  }
+
+  override backIterStep(): number {
+    this.readControl();
+    const bad = rejectsBoundaryDemand(this.outputPort, 'port 1', this.name, this.ctx.log);
+    // Before the first time step the flow is the downstream demand (the engine's ignition flow).
+    if (this.localtime === 0.0) this.massflow = this.outputPort.boundaryMassflow;
+    demandMassflow(this.inputPort, this.outputPort.boundaryFluid, this.massflow);
+    return bad ? STEP_ERROR : STEP_OK;
+  }
+
+  /** The control signal, clamped below at 0 (OSK has no upper clamp: a value > 1 opens further). */
+  private readControl(): void {
+    const c = this.controlPort.analogValue;
+    this.controlValue = c < 0.0 ? 0.0 : c;
+  }
+
+  private readInputs(): void {
+    this.readControl();
+    const inp = this.inputPort;
+    this.fluid = inp.fluid;
+    this.pin = inp.pressure;
+    this.tin = inp.temperature;
+    this.mfin = inp.massflow;
+  }
+
+  /** OSK 3.7 quirk: until the first time step has run, the valve passes its inflow unchanged. */
+  private commandedFlow(): number {
+    return this.localtime === 0.0 ? this.mfin : this.referenceMassFlow * this.controlValue;
+  }
+
+  private pressureLoss(flow: number): number {
+    return (this.referencePressureLoss * flow) / PRESSURE_LOSS_REFERENCE_FLOW;
+  }
+
+  private writeOutput(pout: number, mfout: number): void {
+    this.pout = pout;
+    this.tout = this.tin;
+    this.mfout = mfout;
+    this.outputPort.setOutput(this.fluid, this.pout, this.tout, this.mfout);
+  }
+}

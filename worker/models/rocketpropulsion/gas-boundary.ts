@@ -1,0 +1,57 @@
+/**
+ * Backward-pass (boundary demand) handling shared by the helium-side models (digest §1.4): a
+ * downstream model asks for a mass flow and marks pressure/temperature as "no demand".
+ */
+import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, type VariableSpec } from '../../kernel/model.js';
+import type { FluidPort } from '../../kernel/ports.js';
+import type { SimLog } from '../../kernel/log.js';
+
+/**
+ * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
+ * which these models cannot deliver. `where` is OSK's port wording, e.g. "port 1" or "left port".
+ */
+export function rejectsBoundaryDemand(out: FluidPort, where: string, model: string, log: SimLog): boolean {
+  let bad = false;
+  if (out.boundaryPressure >= 0.0) {
+    log.info(`Error! Comp. '${model}': Pressure request on ${where} cannot be handled!`, model);
+    bad = true;
+  }
+  if (out.boundaryTemperature >= 0.0) {
+    log.info(`Error! Comp. '${model}': Temp. request on ${where} cannot be handled!`, model);
+    bad = true;
+  }
+  return bad;
+}
+
+/** Passes a mass-flow demand upstream with "no demand" for pressure and temperature. */
+export function demandMassflow(inPort: FluidPort, fluid: string | null, massflow: number): void {
+  inPort.setBoundary(fluid, NO_BOUNDARY, NO_BOUNDARY, massflow);
+}
+
+export const UP_BACKITER_VARIABLES: Readonly<Record<string, VariableSpec>> = {
+  pUpBackiter: { type: 'double', access: 'manipulatable', unit: 'Pa' },
+  tUpBackiter: { type: 'double', access: 'manipulatable', unit: 'K' },
+  mfUpBackiter: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+};
+
+/** A one-in, one-out gas element (pipe, filter, regulator): the downstream demand goes straight up. */
+export abstract class GasLineElement extends Model {
+  inputPort!: FluidPort;
+  outputPort!: FluidPort;
+  pUpBackiter = 0;
+  tUpBackiter = 0;
+  mfUpBackiter = 0;
+
+  override backIterStep(): number {
+    const out = this.outputPort;
+    const bad = rejectsBoundaryDemand(out, 'port 1', this.name, this.ctx.log);
+    this.mfUpBackiter = out.boundaryMassflow;
+    this.pUpBackiter = out.boundaryPressure;
+    this.tUpBackiter = out.boundaryTemperature;
+    demandMassflow(this.inputPort, out.boundaryFluid, this.mfUpBackiter);
+    return bad ? STEP_ERROR : STEP_OK;
+  }
+}
+
+/** Mass flows at or below this [kg/s] count as "no flow" (the element passes the state through). */
+export const MIN_FLOW = 1e-6;

@@ -1,0 +1,174 @@
+/**
+ * HPBottleT1: spherical helium high-pressure vessel (digest §2.2). Explicit Euler energy balance
+ * of the gas with real-gas enthalpy, a stepped search for the real-gas pressure, and free
+ * convection from the wall, whose heat reaches the gas one step late.
+ */
+import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import type { FluidPort } from '../../kernel/ports.js';
+import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, type HeliumProps } from '../../physics/helium.js';
+import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
+import { rejectsBoundaryDemand } from './gas-boundary.js';
+
+/** OSK's GLoad.load(): a constant 9.81 m/s². */
+const G_LOAD = 9.81;
+/** Reference pressure of the enthalpy polynomial [bar] (manual eq. 11.1). */
+const ENTHALPY_REF_BAR = 5.0;
+/** The reference's value of π for the sphere geometry. */
+const PI_BOTTLE = 3.14159;
+/** OSK 3.7 quirk: init() sets this placeholder outflow; the first backward pass replaces it. */
+const INIT_MASSFLOW = 0.01;
+
+/** Specific enthalpy of helium [J/kg] at temperature T referred to 5 bar (manual eq. 11.1). */
+function enthalpy(t: number): number {
+  return -19846.5 + 5732.967 * t - 2.42982 * Math.pow(t, 2) + 3.332099e-3 * Math.pow(t, 3);
+}
+
+export class HPBottleT1 extends Model {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.HPBottleT1',
+    type: 'HPBottleT1',
+    solver: 'Euler',
+    maxIntegStepSize: 5.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: { outputPort: { type: 'PureGasPort', direction: 'out' } },
+    variables: {
+      mass: { type: 'double', access: 'manipulatable', unit: 'kg' },
+      volume: { type: 'double', access: 'manipulatable', unit: 'm^3' },
+      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
+      ptotal: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
+      ttotal: { type: 'double', access: 'manipulatable', unit: 'K' },
+      twall: { type: 'double', access: 'manipulatable', unit: 'K' },
+      pgrad: { type: 'double', access: 'readable', unit: 'Pa/s' },
+      tgrad: { type: 'double', access: 'readable', unit: 'K/s' },
+      twgrad: { type: 'double', access: 'readable', unit: 'K/s' },
+      mtotal: { type: 'double', access: 'readable', unit: 'kg' },
+      mftotal: { type: 'double', access: 'readable', unit: 'kg/s' },
+      fluid: { type: 'String', access: 'manipulatable' },
+    },
+    summary: 'Helium high-pressure vessel (spherical)',
+  };
+
+  mass = 0;
+  volume = 0;
+  specificHeatCapacity = 0;
+  ptotal = 0;
+  ttotal = 0;
+  twall = 0;
+  pgrad = 0;
+  tgrad = 0;
+  twgrad = 0;
+  mtotal = 0;
+  mftotal = 0;
+  fluid: string | null = null;
+  outputPort!: FluidPort;
+
+  // Internal state, named as in the Java class.
+  diam = 0;
+  surface = 0;
+  pold = 0;
+  told = 0;
+  twold = 0;
+  /** Wall-to-gas heat flow of the previous step [W]. */
+  qHFlow = 0;
+  pinit = 0;
+
+  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+
+  override init(): void {
+    // OSK 3.7 quirk: repeated init() multiplies the pressure by 1e5 again.
+    this.ptotal = this.ptotal * 1e5;
+    const radius = Math.pow((this.volume * 3) / (4 * PI_BOTTLE), 0.33333);
+    this.diam = radius * 2;
+    this.surface = 4 * PI_BOTTLE * Math.pow(radius, 2);
+    this.qHFlow = 0.0;
+    this.pinit = this.ptotal;
+    this.twall = this.ttotal;
+    this.pgrad = 0;
+    this.tgrad = 0;
+    this.twgrad = 0;
+    this.pold = this.ptotal;
+    this.told = this.ttotal;
+    this.twold = this.twall;
+    this.mtotal = helium(this.ptotal, this.ttotal, this.gas).rho * this.volume;
+    this.mftotal = INIT_MASSFLOW;
+  }
+
+  override timeStep(_time: number, dt: number): number {
+    const dm = this.mftotal * dt;
+    const pBar = this.ptotal / 1e5;
+    const t0 = this.ttotal;
+
+    // Enthalpy of the gas, taken at the 5 bar reference state via the Joule-Kelvin coefficient.
+    const jkc = jouleKelvinCoefficient(pBar, t0, this.ctx.log);
+    const tRef = t0 + -jkc * (pBar - ENTHALPY_REF_BAR);
+    const h = enthalpy(tRef);
+
+    const m = this.mtotal;
+    const dT =
+      (this.qHFlow * dt) / (m * CV_HELIUM) + (this.mftotal * t0 * dt) / m - (h * this.mftotal * dt) / (m * CV_HELIUM);
+    this.ttotal = t0 + dT;
+    this.mtotal = m - dm;
+    const rho = this.mtotal / this.volume;
+    this.ptotal = this.realGasPressure(rho, this.ttotal);
+
+    const he = helium(this.ptotal, this.ttotal, this.gas);
+    const tw = this.twall;
+    const t = this.ttotal;
+    const prandtl = (CP_HELIUM * he.eta) / he.lambda;
+    const grashof = Math.abs(G_LOAD * Math.pow(this.diam, 3) * (tw - t)) / (Math.pow(he.nue, 2) * ((tw + t) / 2));
+    const nusselt = 0.098 * Math.pow(grashof * prandtl, 0.345);
+    const alpha = (nusselt * he.lambda) / this.diam;
+    const qNew = alpha * this.surface * (tw - t);
+
+    // OSK 3.7 quirk: the wall loses the previous step's heat flow (one-step lag).
+    this.twall = tw - (this.qHFlow * dt) / (this.mass * this.specificHeatCapacity);
+    this.qHFlow = qNew;
+
+    this.pgrad = (this.ptotal - this.pold) / dt;
+    this.tgrad = (this.ttotal - this.told) / dt;
+    this.twgrad = (this.twall - this.twold) / dt;
+    this.pold = this.ptotal;
+    this.told = this.ttotal;
+    this.twold = this.twall;
+    return STEP_OK;
+  }
+
+  /**
+   * Pressure p with p = Z(p)·ρ·R·T by a stepped search: steps of 1 MPa upwards from 0.7·ρRT,
+   * stepping back and dividing the step by 10 whenever the guess overshoots, until the relative
+   * residual is at most 1% of epsrel. OSK 3.7 quirk: if the search reaches its upper end
+   * (1.1·pinit) it returns the last value computed, converged or not (0 if none).
+   */
+  private realGasPressure(rho: number, t: number): number {
+    const faktor = compressibilityFactor(t);
+    const tol = 0.01 * this.ctx.epsrel;
+    let lo = 0.7 * rho * R_HELIUM * t;
+    let hi = this.pinit * 1.1;
+    let step = 1e6;
+    let p = 0;
+    for (let guess = lo; guess < hi; guess += step) {
+      const z = 1.0 + (faktor * guess) / 1e5;
+      p = z * rho * R_HELIUM * t;
+      if (Math.abs((guess - p) / guess) <= tol) break;
+      if (guess > p) {
+        lo = guess - step;
+        hi = guess;
+        step = step / 10;
+        guess = lo;
+      }
+    }
+    return p;
+  }
+
+  override iterationStep(): number {
+    this.outputPort.setOutput(this.fluid, this.ptotal, this.ttotal, this.mftotal);
+    return STEP_OK;
+  }
+
+  override backIterStep(): number {
+    this.mftotal = this.outputPort.boundaryMassflow;
+    return rejectsBoundaryDemand(this.outputPort, 'port 0', this.name, this.ctx.log) ? STEP_ERROR : STEP_OK;
+  }
+}

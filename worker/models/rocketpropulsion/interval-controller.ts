@@ -1,0 +1,114 @@
+/**
+ * IntervalController: piecewise-constant valve commands from a table of ten [start, end, value]
+ * settings per channel (digest §2.11). Not used by the reference inputs.
+ */
+import type { ModelDescriptor, VariableSpec } from '../../kernel/model.js';
+import { CONTROLLER_PORTS, CONTROL_RANGE_VARIABLES, TwoChannelController } from './two-channel-controller.js';
+
+const SETS = 10;
+const START = 0;
+const END = 1;
+const VALUE = 2;
+
+/** Field names of the settings: SETTING_FIELDS[chan - 1][set]. */
+const SETTING_FIELDS: readonly (readonly string[])[] = [1, 2].map((chan) =>
+  Array.from({ length: SETS }, (_, s) => `ctrlSet${s}Chan${chan}`),
+);
+
+function settingVariables(): Record<string, VariableSpec> {
+  const v: Record<string, VariableSpec> = {};
+  for (const names of SETTING_FIELDS) {
+    for (const n of names) v[n] = { type: 'double[]', access: 'manipulatable', length: 3 };
+  }
+  return v;
+}
+
+export class IntervalController extends TwoChannelController {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.IntervalController',
+    type: 'IntervalController',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: true,
+    ports: CONTROLLER_PORTS,
+    variables: {
+      ...CONTROL_RANGE_VARIABLES,
+      controlValue1: { type: 'double', access: 'readable' },
+      controlValue2: { type: 'double', access: 'readable' },
+      localtime: { type: 'double', access: 'readable', unit: 's' },
+      ...settingVariables(),
+    },
+    summary: 'Interval controller (valve commands from a table of time intervals)',
+  };
+
+  ctrlSet0Chan1 = [0, 0, 0];
+  ctrlSet1Chan1 = [0, 0, 0];
+  ctrlSet2Chan1 = [0, 0, 0];
+  ctrlSet3Chan1 = [0, 0, 0];
+  ctrlSet4Chan1 = [0, 0, 0];
+  ctrlSet5Chan1 = [0, 0, 0];
+  ctrlSet6Chan1 = [0, 0, 0];
+  ctrlSet7Chan1 = [0, 0, 0];
+  ctrlSet8Chan1 = [0, 0, 0];
+  ctrlSet9Chan1 = [0, 0, 0];
+  ctrlSet0Chan2 = [0, 0, 0];
+  ctrlSet1Chan2 = [0, 0, 0];
+  ctrlSet2Chan2 = [0, 0, 0];
+  ctrlSet3Chan2 = [0, 0, 0];
+  ctrlSet4Chan2 = [0, 0, 0];
+  ctrlSet5Chan2 = [0, 0, 0];
+  ctrlSet6Chan2 = [0, 0, 0];
+  ctrlSet7Chan2 = [0, 0, 0];
+  ctrlSet8Chan2 = [0, 0, 0];
+  ctrlSet9Chan2 = [0, 0, 0];
+
+  override init(): void {
+    this.localtime = 0.0;
+    this.controlValue1 = this.setting(1, 0)[VALUE]!;
+    this.controlValue2 = this.setting(2, 0)[VALUE]!;
+    // OSK prints these lines to stdout at init.
+    const log = this.ctx.log;
+    log.debug(`Time ${this.localtime}`, this.name);
+    log.debug(`Init ${this.controlValue1}`, this.name);
+    log.debug(`Init ${this.controlValue2}`, this.name);
+    for (let s = 0; s < SETS; s++) {
+      const v = this.setting(1, s);
+      log.debug(`TheValues${v[0]} ${v[1]} ${v[2]}`, this.name);
+    }
+  }
+
+  protected override updateControl(): void {
+    this.controlValue1 = this.clamp(this.scheduledValue(1, this.controlValue1));
+    this.controlValue2 = this.clamp(this.scheduledValue(2, this.controlValue2));
+  }
+
+  /**
+   * The channel's value at the current clock: the value of the last set whose start is reached.
+   * OSK 3.7 quirk: only set 9's end time is used (the output is 0 from then on), and sets left
+   * at [0, 0, 0] always match, so all ten must be given in ascending start order.
+   */
+  private scheduledValue(chan: 1 | 2, current: number): number {
+    const t = this.localtime;
+    let cv = current;
+    for (let s = 0; s < SETS; s++) {
+      const v = this.setting(chan, s);
+      if (t >= v[START]!) cv = v[VALUE]!;
+    }
+    if (t >= this.setting(chan, SETS - 1)[END]!) cv = 0.0;
+    return cv;
+  }
+
+  /** Read through the field each time: `set` or the provider table may replace the array. */
+  private setting(chan: 1 | 2, set: number): readonly number[] {
+    return (this as unknown as Record<string, number[]>)[SETTING_FIELDS[chan - 1]![set]!]!;
+  }
+
+  private clamp(cv: number): number {
+    let v = cv;
+    if (v < this.controlRangeMin) v = this.controlRangeMin;
+    if (v > this.controlRangeMax) v = this.controlRangeMax;
+    return v;
+  }
+}

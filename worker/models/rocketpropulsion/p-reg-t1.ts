@@ -1,0 +1,119 @@
+/**
+ * PRegT1: dome pressure regulator (digest §2.6). Outlet pressure is a cubic in the inlet pressure
+ * [bar]; the throttling heats helium by the Joule-Kelvin effect; the housing exchanges heat
+ * with the gas like one pipe segment.
+ */
+import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
+import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+
+/** The reference's value of π for the housing heat flow. */
+const PI_REG = 3.1415;
+
+export class PRegT1 extends GasLineElement {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.PRegT1',
+    type: 'PRegT1',
+    solver: 'Euler',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {
+      inputPort: { type: 'PureGasPort', direction: 'in' },
+      outputPort: { type: 'PureGasPort', direction: 'out' },
+    },
+    variables: {
+      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
+      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      mass: { type: 'double', access: 'manipulatable', unit: 'kg' },
+      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
+      pcoeff: { type: 'double[]', access: 'manipulatable', unit: 'bar', length: 4 },
+      temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
+      pin: { type: 'double', access: 'manipulatable', unit: 'Pa' },
+      tin: { type: 'double', access: 'manipulatable', unit: 'K' },
+      mfin: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      pout: { type: 'double', access: 'manipulatable', unit: 'Pa' },
+      tout: { type: 'double', access: 'manipulatable', unit: 'K' },
+      ...UP_BACKITER_VARIABLES,
+    },
+    summary: 'Dome pressure regulator (outlet pressure polynomial in bar)',
+  };
+
+  innerDiameter = 0;
+  length = 0;
+  mass = 0;
+  specificHeatCapacity = 0;
+  /** Outlet pressure polynomial in the inlet pressure, both in bar. */
+  pcoeff: number[] = [0, 0, 0, 0];
+  /** Housing temperature [K]. */
+  temperature = 0;
+  pin = 0;
+  tin = 0;
+  mfin = 0;
+  pout = 0;
+  tout = 0;
+  qHFlow = 0;
+  alfa = 0;
+  /** Gas temperature after throttling, before the housing heat. */
+  tstatin = 0;
+
+  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+
+  override init(): void {
+    this.qHFlow = 0.0;
+  }
+
+  private readInlet(): string | null {
+    const p = this.inputPort;
+    this.pin = p.pressure;
+    this.tin = p.temperature;
+    this.mfin = p.massflow;
+    return p.fluid;
+  }
+
+  /** Housing-to-gas heat flow [W] at gas temperature tGas. */
+  private housingHeat(tGas: number): number {
+    return (this.alfa * PI_REG * this.innerDiameter * this.length * (this.temperature - tGas)) / 10;
+  }
+
+  override timeStep(_time: number, dt: number): number {
+    this.readInlet();
+    if (this.mfin <= MIN_FLOW) return STEP_OK;
+    this.qHFlow = this.housingHeat(this.tstatin);
+    this.tstatin = this.tstatin + this.qHFlow / (this.mfin * CP_HELIUM);
+    this.temperature = this.temperature - (this.qHFlow * dt) / (this.mass * this.specificHeatCapacity);
+    return STEP_OK;
+  }
+
+  override iterationStep(): number {
+    const fluid = this.readInlet();
+    const c = this.pcoeff;
+    if (this.mfin <= MIN_FLOW) {
+      // OSK 3.7 quirk: without flow the outlet shows only the constant term of the polynomial.
+      this.pout = c[0]! * 1e5;
+      this.tout = this.tin;
+      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+      return STEP_OK;
+    }
+    const pinBar = this.pin / 1e5;
+    const jkc = jouleKelvinCoefficient(pinBar, this.tin, this.ctx.log);
+    const poutBar = c[0]! + c[1]! * pinBar + c[2]! * Math.pow(pinBar, 2) + c[3]! * Math.pow(pinBar, 3);
+    this.pout = poutBar * 1e5;
+    this.tout = this.tin + -jkc * (pinBar - poutBar);
+    this.tstatin = this.tout;
+
+    const d = this.innerDiameter;
+    const he = helium(this.pout, this.tout, this.gas);
+    const v = (this.mfin * 4) / (d * d * Math.PI * he.rho);
+    this.alfa = gasWallAlpha((v * d) / he.nue, he, d, this.length, this.ctx.log, this.name);
+    this.qHFlow = this.housingHeat(this.tout);
+    const dT = this.qHFlow / (this.mfin * CP_HELIUM);
+    this.tout = this.tout + dT;
+    if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in press. regulator '${this.name}'`, this.name);
+    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    return STEP_OK;
+  }
+}

@@ -1,0 +1,139 @@
+/**
+ * PipeT1: helium line with 10 thermal wall segments (digest §2.3). Friction pressure drop from
+ * the inlet state (Colebrook), wall-to-gas heat marched segment by segment; the time step cools
+ * or warms the wall segments with the heat flows.
+ */
+import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+
+const SEGMENTS = 10;
+/** OSK 3.7 quirk: the flow velocity and the time step use 3.1415, the iteration's heat flow Math.PI. */
+const PI_PIPE = 3.1415;
+/** Roughness is clamped in place to at most this [m]. */
+const MAX_ROUGHNESS = 5e-2;
+
+/**
+ * Darcy friction factor. Laminar 64/Re up to a transition Re found by 6 fixed-point steps, else
+ * 6 Colebrook iterations. OSK 3.7 quirk: the roughness enters as an absolute length k [m], not
+ * the relative roughness k/d.
+ */
+export function frictionFactor(re: number, k: number): number {
+  if (re < 1) return 0;
+  let reBound = 1000;
+  for (let i = 0; i < 6; i++) reBound = Math.pow(16 * Math.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71), 2);
+  if (re <= reBound) return 64 / re;
+  let la = 0.0515;
+  for (let i = 0; i < 6; i++) la = 0.25 / Math.pow(Math.log10(2.51 / re / Math.sqrt(la) + k / 3.71), 2);
+  return la;
+}
+
+export class PipeT1 extends GasLineElement {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.rocketpropulsion.PipeT1',
+    type: 'PipeT1',
+    solver: 'Euler',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {
+      inputPort: { type: 'PureGasPort', direction: 'in' },
+      outputPort: { type: 'PureGasPort', direction: 'out' },
+    },
+    variables: {
+      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
+      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      specificMass: { type: 'double', access: 'manipulatable', unit: 'kg/m' },
+      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
+      surfaceRoughness: { type: 'double', access: 'manipulatable', unit: 'm' },
+      temperatures: { type: 'double[]', access: 'manipulatable', unit: 'K', length: SEGMENTS },
+      qHFlow: { type: 'double[]', access: 'manipulatable', unit: 'W', length: SEGMENTS },
+      massPElem: { type: 'double', access: 'manipulatable', unit: 'kg' },
+      pin: { type: 'double', access: 'manipulatable', unit: 'Pa' },
+      tin: { type: 'double', access: 'manipulatable', unit: 'K' },
+      mfin: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
+      pout: { type: 'double', access: 'manipulatable', unit: 'Pa' },
+      tout: { type: 'double', access: 'manipulatable', unit: 'K' },
+      ...UP_BACKITER_VARIABLES,
+    },
+    summary: 'Helium pipe with 10 thermal wall segments',
+  };
+
+  innerDiameter = 0;
+  length = 0;
+  specificMass = 0;
+  specificHeatCapacity = 0;
+  surfaceRoughness = 0;
+  temperatures: number[] = new Array<number>(SEGMENTS).fill(0);
+  qHFlow: number[] = new Array<number>(SEGMENTS).fill(0);
+  massPElem = 0;
+  pin = 0;
+  tin = 0;
+  mfin = 0;
+  pout = 0;
+  tout = 0;
+  /** Wall-to-gas heat transfer coefficient of the last iteration [W/(m²·K)]. */
+  alfa = 0;
+  /** Marching gas temperature; left at the outlet value by the iteration. */
+  tstatin = 0;
+
+  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+
+  override init(): void {
+    this.massPElem = (this.specificMass * this.length) / SEGMENTS;
+  }
+
+  private readInlet(): string | null {
+    const p = this.inputPort;
+    this.pin = p.pressure;
+    this.tin = p.temperature;
+    this.mfin = p.massflow;
+    return p.fluid;
+  }
+
+  override timeStep(_time: number, dt: number): number {
+    this.readInlet();
+    if (this.mfin <= MIN_FLOW) return STEP_OK;
+    const wallHeat = this.specificHeatCapacity;
+    // OSK 3.7 quirk: the march starts from tstatin as the last iteration left it (the outlet
+    // temperature), not from tin.
+    for (let j = 0; j < SEGMENTS; j++) {
+      const q = (this.alfa * PI_PIPE * this.innerDiameter * this.length * (this.temperatures[j]! - this.tstatin)) / 10;
+      this.qHFlow[j] = q;
+      this.tstatin = this.tstatin + q / (this.mfin * CP_HELIUM);
+      this.temperatures[j] = this.temperatures[j]! - (q * dt) / (this.massPElem * wallHeat);
+    }
+    return STEP_OK;
+  }
+
+  override iterationStep(): number {
+    const fluid = this.readInlet();
+    if (this.mfin <= MIN_FLOW) {
+      this.pout = this.pin;
+      this.tout = this.tin;
+      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+      return STEP_OK;
+    }
+    const d = this.innerDiameter;
+    const he = helium(this.pin, this.tin, this.gas);
+    const v = (4 * this.mfin) / (he.rho * PI_PIPE * Math.pow(d, 2));
+    const re = (v * d) / he.nue;
+    if (this.surfaceRoughness >= MAX_ROUGHNESS) this.surfaceRoughness = MAX_ROUGHNESS;
+    const zeta = (frictionFactor(re, this.surfaceRoughness) * this.length) / d;
+    this.pout = this.pin - (he.rho / 2) * Math.pow(v, 2) * zeta;
+
+    this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name);
+    this.tstatin = this.tin;
+    for (let j = 0; j < SEGMENTS; j++) {
+      const q = (this.alfa * Math.PI * d * this.length * (this.temperatures[j]! - this.tstatin)) / 10;
+      this.qHFlow[j] = q;
+      this.tstatin = this.tstatin + q / (this.mfin * CP_HELIUM);
+    }
+    this.tout = this.tstatin;
+    if (this.tout - this.tin > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
+    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    return STEP_OK;
+  }
+}

@@ -1,0 +1,262 @@
+/**
+ * ScStructure: the spacecraft as a point mass in ECI (digest §3.1–3.3). Each step it integrates
+ * gravity plus thrust, converts the new state to ECEF with Zeile's algorithm, computes geodetic
+ * lat/lon/alt (Bowring), a flight-path-aligned attitude quaternion and the Celestia outputs.
+ *
+ * Arrays shared through the provider/subscriber table (tVec, gravityAccel, scPositionECI) are
+ * always read from the field at use time and scPositionECI/scVelocityECI are updated in place,
+ * as in the Java, so the aliasing the reference numbers depend on works the same way.
+ */
+import { Model, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
+import { zeileEciToEcef } from '../../physics/eci-ecef-zeile.js';
+import { bowringLatLonAlt } from '../../physics/geodetic.js';
+import { zeroMat3 } from '../../physics/mat3.js';
+
+/** 2000-01-01T00:00:00Z in Unix seconds. */
+const UNIX_J2000_MIDNIGHT = 946684800;
+const SECONDS_PER_DAY = 86400;
+/** UT1 − UTC [s] and the GPS−UTC leap count that OSK passes to eci2ecef. */
+const UT1_MINUS_UTC = 0.0;
+const LEAP_SECONDS = 15;
+/** Below this displacement norm [m] the thrust direction is taken as zero. */
+const MIN_DISPLACEMENT = 0.0000001;
+/** The Celestia socket port of the original 3.7 (SimVisThread). */
+const CELESTIA_PORT = 1520;
+
+/**
+ * OSK 3.7 quirk: `integratorTimeStep` is written as RK4, but its derivative returns the constant
+ * input, so it is one explicit Euler step: x + (1/6)·dt·(k + 2k + 2k + k). Applied to v then r
+ * (with the new v) it makes the integrator semi-implicit Euler.
+ */
+function constantRateRk4(state: number[], rate: ArrayLike<number>, dt: number): void {
+  for (let i = 0; i < 3; i++) {
+    const k = rate[i]!;
+    state[i] = state[i]! + (1 / 6) * dt * (k + 2 * k + 2 * k + k);
+  }
+}
+
+/** Unit vector of v into out; JAT's VectorN.mag is √(0 + Σ vᵢ²). */
+function unitInto(v: ArrayLike<number>, out: number[]): number[] {
+  const mag = Math.sqrt(0.0 + v[0]! * v[0]! + v[1]! * v[1]! + v[2]! * v[2]!);
+  for (let i = 0; i < 3; i++) out[i] = v[i]! / mag;
+  return out;
+}
+
+function crossInto(a: ArrayLike<number>, b: ArrayLike<number>, out: number[]): number[] {
+  const x = a[1]! * b[2]! - a[2]! * b[1]!;
+  const y = a[2]! * b[0]! - a[0]! * b[2]!;
+  const z = a[0]! * b[1]! - a[1]! * b[0]!;
+  out[0] = x;
+  out[1] = y;
+  out[2] = z;
+  return out;
+}
+
+export class ScStructure extends Model {
+  static readonly descriptor: ModelDescriptor = {
+    className: 'org.opensimkit.models.structure.ScStructure',
+    type: 'ScStructure',
+    solver: 'none',
+    maxIntegStepSize: 10.0,
+    minIntegStepSize: 0.001,
+    timeStep: true,
+    regulStep: false,
+    ports: {},
+    variables: {
+      gravityAccel: { type: 'double[]', access: 'manipulatable', unit: 'm/s^2', length: 4 },
+      scMass: { type: 'double', access: 'manipulatable', unit: 'kg' },
+      scVelocityECI: { type: 'double[]', access: 'manipulatable', unit: 'm/s', length: 3 },
+      scPositionECI: { type: 'double[]', access: 'manipulatable', unit: 'm', length: 3 },
+      tVec: { type: 'double[]', access: 'manipulatable', unit: 'N', length: 4 },
+      scVelocityX: { type: 'double', access: 'readable', unit: 'm/s' },
+      scVelocityY: { type: 'double', access: 'readable', unit: 'm/s' },
+      scVelocityZ: { type: 'double', access: 'readable', unit: 'm/s' },
+      scPositionX: { type: 'double', access: 'readable', unit: 'm' },
+      scPositionY: { type: 'double', access: 'readable', unit: 'm' },
+      scPositionZ: { type: 'double', access: 'readable', unit: 'm' },
+      scVelX_ECEF: { type: 'double', access: 'readable', unit: 'm/s' },
+      scVelY_ECEF: { type: 'double', access: 'readable', unit: 'm/s' },
+      scVelZ_ECEF: { type: 'double', access: 'readable', unit: 'm/s' },
+      scPosX_ECEF: { type: 'double', access: 'readable', unit: 'm' },
+      scPosY_ECEF: { type: 'double', access: 'readable', unit: 'm' },
+      scPosZ_ECEF: { type: 'double', access: 'readable', unit: 'm' },
+      scPosLat: { type: 'double', access: 'readable', unit: 'rad' },
+      scPosLon: { type: 'double', access: 'readable', unit: 'rad' },
+      scPosAlt: { type: 'double', access: 'readable', unit: 'm' },
+      celestiaTime: { type: 'String', access: 'manipulatable' },
+      xPosition: { type: 'double', access: 'manipulatable', unit: 'km' },
+      yPosition: { type: 'double', access: 'manipulatable', unit: 'km' },
+      zPosition: { type: 'double', access: 'manipulatable', unit: 'km' },
+      wQuat: { type: 'double', access: 'manipulatable' },
+      xQuat: { type: 'double', access: 'manipulatable' },
+      yQuat: { type: 'double', access: 'manipulatable' },
+      zQuat: { type: 'double', access: 'manipulatable' },
+      visSocketNumber: { type: 'int', access: 'manipulatable' },
+    },
+    summary: 'Point-mass spacecraft in ECI: gravity + thrust along the flight path, ECEF, lat/lon/alt, attitude',
+  };
+
+  gravityAccel: number[] = [0, 0, 0, 0];
+  scMass = 0;
+  scVelocityECI: number[] = [0, 0, 0];
+  scPositionECI: number[] = [0, 0, 0];
+  tVec: number[] = [0, 0, 0, 0];
+
+  scVelocityX = 0;
+  scVelocityY = 0;
+  scVelocityZ = 0;
+  scPositionX = 0;
+  scPositionY = 0;
+  scPositionZ = 0;
+  scVelX_ECEF = 0;
+  scVelY_ECEF = 0;
+  scVelZ_ECEF = 0;
+  scPosX_ECEF = 0;
+  scPosY_ECEF = 0;
+  scPosZ_ECEF = 0;
+  scPosLat = 0;
+  scPosLon = 0;
+  scPosAlt = 0;
+
+  /** Celestia outputs of the original 3.7 (read by its SimVisThread), updated every step. */
+  celestiaTime: string | null = null;
+  xPosition = 0;
+  yPosition = 0;
+  zPosition = 0;
+  wQuat = 0;
+  xQuat = 0;
+  yQuat = 0;
+  zQuat = 0;
+  visSocketNumber = CELESTIA_PORT;
+
+  /** Internal state, named as the Java fields in the traces. */
+  mjdMissionTime = 0;
+  thrustMag = 0;
+  thrustVecECI: number[] = [0, 0, 0];
+  scPositionECI_prev: number[] = [0, 0, 0];
+  scVelocityECI_prev: number[] = [0, 0, 0];
+  scPositionECEF: number[] = [0, 0, 0];
+  scVelocityECEF: number[] = [0, 0, 0];
+  scPositionLatLonAlt: number[] = [0, 0, 0];
+  /** ECI→body direction cosines, body axes as columns (DCM_ECI2BODY.A). */
+  DCM_ECI2BODY = zeroMat3();
+  /** JAT quaternion, vector part first, scalar last. */
+  quaternionInComponent: number[] = [0, 0, 0, 0];
+
+  private readonly totalAcc = [0, 0, 0];
+  private readonly displacement = [0, 0, 0];
+  private readonly unitR = [0, 0, 0];
+  private readonly xBody = [0, 0, 0];
+  private readonly yBody = [0, 0, 0];
+  private readonly zBody = [0, 0, 0];
+
+  override init(): void {
+    this.mjdMissionTime = this.missionDaysSince2000();
+    this.thrustMag = 0.0;
+    // In place, as the Java: after the first provider copy tVec is the engine's array.
+    this.tVec.fill(0, 0, 4);
+    this.thrustVecECI.fill(0);
+    for (let i = 0; i < 3; i++) {
+      this.scPositionECI_prev[i] = this.scPositionECI[i]!;
+      this.scVelocityECI_prev[i] = this.scVelocityECI[i]!;
+    }
+  }
+
+  /** Days since 2000-01-01T00:00 UTC at the start of the step. */
+  private missionDaysSince2000(): number {
+    return (this.ctx.time.getSimulatedMissionTimeAsDouble() - UNIX_J2000_MIDNIGHT) / SECONDS_PER_DAY;
+  }
+
+  override timeStep(_time: number, dt: number): number {
+    this.celestiaTime = this.ctx.time.getCelestiaUTCJulian2000();
+    this.mjdMissionTime = this.missionDaysSince2000();
+    const r = this.scPositionECI;
+    const v = this.scVelocityECI;
+    const g = this.gravityAccel;
+
+    // OSK 3.7 quirk: thrust acts along the last step's displacement; tVec[1..3] are ignored.
+    const d = this.displacement;
+    for (let i = 0; i < 3; i++) d[i] = r[i]! - this.scPositionECI_prev[i]!;
+    const norm = Math.sqrt(0.0 + d[0]! * d[0]! + d[1]! * d[1]! + d[2]! * d[2]!);
+    for (let i = 0; i < 3; i++) this.thrustVecECI[i] = norm <= MIN_DISPLACEMENT ? 0.0 : d[i]! / norm;
+    this.thrustMag = this.tVec[0]!;
+
+    let inverseMass = 0.0;
+    if (this.scMass >= 0.0) inverseMass = 1.0 / this.scMass;
+    else this.ctx.log.warnOnce(`S/C mass is negative(${this.scMass})!`, this.name);
+
+    const acc = this.totalAcc;
+    for (let i = 0; i < 3; i++) {
+      acc[i] =
+        this.thrustMag === 0.0
+          ? g[i + 1]! * g[0]!
+          : g[i + 1]! * g[0]! + this.thrustVecECI[i]! * this.thrustMag * inverseMass;
+    }
+
+    for (let i = 0; i < 3; i++) this.scVelocityECI_prev[i] = v[i]!;
+    constantRateRk4(v, acc, dt);
+    for (let i = 0; i < 3; i++) this.scPositionECI_prev[i] = r[i]!;
+    constantRateRk4(r, v, dt);
+
+    // OSK 3.7 quirk: the end-of-step state is rotated with the start-of-step time (2 s lag).
+    zeileEciToEcef(this.mjdMissionTime, UT1_MINUS_UTC, LEAP_SECONDS, r, v, this.scPositionECEF, this.scVelocityECEF);
+    this.publishState();
+    this.updateAttitude();
+    return STEP_OK;
+  }
+
+  private publishState(): void {
+    const r = this.scPositionECI;
+    const v = this.scVelocityECI;
+    const re = this.scPositionECEF;
+    const ve = this.scVelocityECEF;
+    this.scVelocityX = v[0]!;
+    this.scVelocityY = v[1]!;
+    this.scVelocityZ = v[2]!;
+    this.scPositionX = r[0]!;
+    this.scPositionY = r[1]!;
+    this.scPositionZ = r[2]!;
+    this.scPosX_ECEF = re[0]!;
+    this.scPosY_ECEF = re[1]!;
+    this.scPosZ_ECEF = re[2]!;
+    this.scVelX_ECEF = ve[0]!;
+    this.scVelY_ECEF = ve[1]!;
+    this.scVelZ_ECEF = ve[2]!;
+    const lla = bowringLatLonAlt(re[0]!, re[1]!, re[2]!, this.scPositionLatLonAlt);
+    this.scPosLat = lla[0]!;
+    this.scPosLon = lla[1]!;
+    this.scPosAlt = lla[2]!;
+  }
+
+  /**
+   * Body x along v, y = x × r̂, z = x × y (nadir for a circular orbit); the DCM has them as
+   * columns and becomes a JAT quaternion (no branch for trace ≤ −1, as in JAT).
+   */
+  private updateAttitude(): void {
+    const x = unitInto(this.scVelocityECI, this.xBody);
+    const rHat = unitInto(this.scPositionECI, this.unitR);
+    const y = unitInto(crossInto(x, rHat, this.yBody), this.yBody);
+    const z = unitInto(crossInto(x, y, this.zBody), this.zBody);
+    const m = this.DCM_ECI2BODY;
+    for (let i = 0; i < 3; i++) {
+      m[i]![0] = x[i]!;
+      m[i]![1] = y[i]!;
+      m[i]![2] = z[i]!;
+    }
+    const q = this.quaternionInComponent;
+    q[3] = 0.5 * Math.sqrt(1.0 + m[0]![0]! + m[1]![1]! + m[2]![2]!);
+    const four = 4.0 * q[3]!;
+    q[0] = (m[2]![1]! - m[1]![2]!) / four;
+    q[1] = (m[0]![2]! - m[2]![0]!) / four;
+    q[2] = (m[1]![0]! - m[0]![1]!) / four;
+
+    // Celestia wants km and the scalar first.
+    this.xPosition = this.scPositionECI[0]! / 1000.0;
+    this.yPosition = this.scPositionECI[1]! / 1000.0;
+    this.zPosition = this.scPositionECI[2]! / 1000.0;
+    this.wQuat = q[3]!;
+    this.xQuat = q[0]!;
+    this.yQuat = q[1]!;
+    this.zQuat = q[2]!;
+  }
+}

@@ -1,0 +1,49 @@
+/**
+ * The simple Earth atmosphere the OSK 3.7 Engine uses: NASA Glenn's "atmosmet" curve fits
+ * (https://www.grc.nasa.gov/WWW/K-12/airplane/atmosmet.html), three layers, metric units.
+ */
+
+import { javaPow } from './java-pow.js';
+
+/** Ambient state in the Engine's units: temperature in °C, pressure in Pa, density in kg/m³. */
+export interface AmbientState {
+  Ta: number;
+  pa: number;
+  rhoa: number;
+}
+
+/** Specific gas constant of air in the NASA fit [J/(kg·K)]. */
+const R_AIR = 286.9;
+const CELSIUS_TO_KELVIN = 273.15;
+/** Top of the troposphere fit and start of the upper-stratosphere fit [m]. */
+const TROPOPAUSE = 11000;
+const UPPER_STRATOSPHERE = 25000;
+
+// OSK 3.7 quirk: the lower-stratosphere pressure constant is 22.56 kPa (the NASA page has 22.65).
+export const LOWER_STRATOSPHERE_P0_KPA = 22.56;
+
+/**
+ * Writes Ta, pa and rhoa for altitude `alt` [m] into `out`. Returns false, leaving `out`
+ * untouched, only for an altitude that fits no layer (NaN): OSK's "negative altitude" branch,
+ * which a real negative altitude never reaches (it falls into the troposphere fit).
+ */
+export function nasaAtmosphere(alt: number, out: AmbientState): boolean {
+  let ta: number;
+  let pKpa: number;
+  if (alt <= TROPOPAUSE) {
+    ta = 15.04 - 0.00649 * alt;
+    pKpa = 101.29 * javaPow((ta + CELSIUS_TO_KELVIN) / 288.08, 5.256);
+  } else if (alt > TROPOPAUSE && alt < UPPER_STRATOSPHERE) {
+    ta = -56.46;
+    pKpa = LOWER_STRATOSPHERE_P0_KPA * Math.exp(1.73 - 0.000157 * alt);
+  } else if (alt >= UPPER_STRATOSPHERE) {
+    ta = -131.21 + 0.00299 * alt;
+    pKpa = 2.488 * javaPow((ta + CELSIUS_TO_KELVIN) / 216.6, -11.388);
+  } else {
+    return false;
+  }
+  out.Ta = ta;
+  out.pa = pKpa * 1000;
+  out.rhoa = out.pa / (R_AIR * (ta + CELSIUS_TO_KELVIN));
+  return true;
+}

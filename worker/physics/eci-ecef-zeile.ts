@@ -1,0 +1,141 @@
+/**
+ * The structure's own ECI→ECEF conversion (digest §3.2): O. Zeile's Simulink algorithm as
+ * M. Fritz re-coded it for OSK 3.7 — GMST by a constant rotation rate, IAU-76 precession and a
+ * one-term nutation. Operations are kept in the Java order so results match bit for bit.
+ */
+
+import { zeroMat3, type Mat3 } from './mat3.js';
+
+/** GMST of the x-axis of J2000 at the J2000 epoch [rad]. */
+const GMST_J2000 = 1.74476716333061;
+/**
+ * Earth rotation rate [rad/s], written 7.2921158553·Math.pow(10, -5) in Java. HotSpot's
+ * Math.pow(10, -5) is exactly 1e-5 (V8's pow, like StrictMath, is one ulp low), so the
+ * product is taken with the literal 1e-5.
+ */
+const OMEGA_EARTH = 7.2921158553 * 1e-5;
+const SECONDS_PER_DAY = 60 * 60 * 24;
+// OSK 3.7 quirk: TT − TAI is written 32.194 s (a typo for 32.184 s).
+export const ZEILE_TT_MINUS_TAI = 32.194;
+/** TAI − GPS [s]; the code adds it to the leap-second count to get TAI − UTC. */
+const TAI_MINUS_GPS = 19;
+// OSK 3.7 quirk: degrees→radians uses π truncated to 3.14159265.
+export const ZEILE_PI = 3.14159265;
+
+/** The rows·columns product exactly as Zeile's matrixmult writes it. */
+export function zeileMatMul(a: Mat3, b: Mat3): Mat3 {
+  const r = zeroMat3();
+  for (let i = 0; i < 3; i++) {
+    const ai = a[i]!;
+    for (let j = 0; j < 3; j++) {
+      r[i]![j] = ai[0]! * b[0]![j]! + ai[1]! * b[1]![j]! + ai[2]! * b[2]![j]!;
+    }
+  }
+  return r;
+}
+
+function matVec(m: Mat3, v: ArrayLike<number>, out: number[]): void {
+  for (let i = 0; i < 3; i++) {
+    const mi = m[i]!;
+    out[i] = mi[0]! * v[0]! + mi[1]! * v[1]! + mi[2]! * v[2]!;
+  }
+}
+
+/** arcsec → rad with the truncated π, in the Java order `x/3600*3.14159265/180`. */
+function arcsecToRad(x: number): number {
+  return ((x / 3600) * ZEILE_PI) / 180;
+}
+
+export interface ZeileTimes {
+  /** Days since J2000.0 (noon) in UT1, the value OSK prints as "JD2000_UT1". */
+  readonly jd2000Ut1: number;
+  /** Greenwich mean sidereal angle [rad], not reduced to 0..2π (OSK prints it as "GMST"). */
+  readonly gmst: number;
+}
+
+/**
+ * Converts an ECI state to ECEF. `jd2000` is days since 2000-01-01T00:00 UTC, `ut1MinusUtc` in s,
+ * `leapSeconds` the GPS−UTC leap count (OSK passes 0.0 and 15). Writes rEcef and vEcef.
+ */
+export function zeileEciToEcef(
+  jd2000: number,
+  ut1MinusUtc: number,
+  leapSeconds: number,
+  rEci: ArrayLike<number>,
+  vEci: ArrayLike<number>,
+  rEcef: number[],
+  vEcef: number[],
+): ZeileTimes {
+  const jd2000Ut1 = jd2000 + ut1MinusUtc / SECONDS_PER_DAY - 0.5;
+  const jd2000Tt = jd2000 + (leapSeconds + ZEILE_TT_MINUS_TAI + TAI_MINUS_GPS) / SECONDS_PER_DAY - 0.5;
+
+  // OSK 3.7 quirk: no modulo on GMST; the trigonometric functions take the raw angle.
+  const gmst = GMST_J2000 + OMEGA_EARTH * 86400 * (jd2000Ut1 + 0.5);
+  const cg = Math.cos(gmst);
+  const sg = Math.sin(gmst);
+  const theta: Mat3 = [
+    [cg, sg, 0],
+    [-sg, cg, 0],
+    [0, 0, 1],
+  ];
+
+  // Precession (IAU 1976), angles in arcsec then rad.
+  const t = jd2000Tt / 36525;
+  const t2 = Math.pow(t, 2);
+  const t3 = Math.pow(t, 3);
+  let zeta = 2306.2181 * t + 0.30188 * t2 + 0.017998 * t3;
+  let th = 2004.3109 * t - 0.42665 * t2 - 0.041833 * t3;
+  let z = zeta + 0.7928 * t2 + 0.000205 * t3;
+  zeta = arcsecToRad(zeta);
+  th = arcsecToRad(th);
+  z = arcsecToRad(z);
+  const sz = Math.sin(z);
+  const cz = Math.cos(z);
+  const sc = Math.sin(zeta);
+  const cc = Math.cos(zeta);
+  const st = Math.sin(th);
+  const ct = Math.cos(th);
+  const p: Mat3 = [
+    [-sz * sc + cz * ct * cc, -sz * cc - cz * ct * sc, -cz * st],
+    [cz * sc + sz * ct * cc, cz * cc - sz * ct * sc, -sz * st],
+    [st * cc, -st * sc, ct],
+  ];
+
+  // One-term nutation driven by the Moon's ascending node.
+  let om = 125 * 3600 + 2 * 60 + 40.28 - (1934 * 3600 + 8 * 60 + 10.539) * t + 7.455 * t2 + 0.008 * t3;
+  om = arcsecToRad(om);
+  const dp = ((-17.2 / 3600) * ZEILE_PI) / 180 * Math.sin(om);
+  const de = ((9.203 / 3600) * ZEILE_PI) / 180 * Math.cos(om);
+  const e = (23.43929111 * ZEILE_PI) / 180;
+  const ce = Math.cos(e);
+  const se = Math.sin(e);
+  const ced = Math.cos(e + de);
+  const sed = Math.sin(e + de);
+  const cdp = Math.cos(dp);
+  const sdp = Math.sin(dp);
+  const n: Mat3 = [
+    [cdp, -ce * sdp, -se * sdp],
+    [ced * sdp, ce * ced * cdp + se * sed, se * ced * cdp - ce * sed],
+    [sed * sdp, ce * sed * cdp - se * ced, se * sed * cdp + ce * ced],
+  ];
+
+  const u = zeileMatMul(zeileMatMul(theta, n), p);
+  const thetaDot = zeileMatMul(ROTATION_RATE_GENERATOR, theta);
+  for (const row of thetaDot) for (let j = 0; j < 3; j++) row[j] = row[j]! * OMEGA_EARTH;
+  const uDot = zeileMatMul(zeileMatMul(thetaDot, n), p);
+
+  matVec(u, rEci, rEcef);
+  const a = [0, 0, 0];
+  const b = [0, 0, 0];
+  matVec(u, vEci, a);
+  matVec(uDot, rEci, b);
+  for (let i = 0; i < 3; i++) vEcef[i] = a[i]! + b[i]!;
+  return { jd2000Ut1, gmst };
+}
+
+/** d/dt of the Earth-rotation matrix is ω·MAT·Θ. */
+const ROTATION_RATE_GENERATOR: Mat3 = [
+  [0, 1, 0],
+  [-1, 0, 0],
+  [0, 0, 0],
+];

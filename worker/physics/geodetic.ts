@@ -1,0 +1,33 @@
+/**
+ * Geodetic latitude, longitude and height from ECEF with Bowring's non-iterative formula
+ * (Fichter/Grimm, Flugmechanik 2009), as ScStructure.getPositionEllipsoidLatLonAlt (digest §3.3).
+ * The Math.pow calls mirror the Java so results match it to the last bit where the libraries agree.
+ */
+
+/** WGS-84 semi-major axis [m]. */
+export const WGS84_A = 6378137.0;
+// OSK 3.7 quirk: the first eccentricity is cut to 8 digits (WGS-84: 0.0818191908426).
+export const WGS84_E = 0.08181919;
+
+/**
+ * Writes [lat (rad), lon (rad), height above the ellipsoid (m)] into `out` and returns it.
+ * OSK 3.7 quirk: exactly on the polar axis (x = y = 0) the formula as coded returns −π/2 and
+ * height −N (cos(π/2) ≠ 0 makes the denominator slightly negative).
+ */
+export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] = [0, 0, 0]): number[] {
+  const a = WGS84_A;
+  const e = WGS84_E;
+  const b = a * Math.sqrt(1.0 - Math.pow(e, 2.0));
+  const ePrimeSq = (Math.pow(a, 2.0) - Math.pow(b, 2.0)) / Math.pow(b, 2.0);
+  const p = Math.sqrt(Math.pow(x, 2.0) + Math.pow(y, 2.0));
+  const theta = Math.atan((z * a) / (p * b));
+  const lat = Math.atan(
+    (z + ePrimeSq * b * Math.pow(Math.sin(theta), 3.0)) /
+      (p - Math.pow(e, 2.0) * a * Math.pow(Math.cos(theta), 3.0)),
+  );
+  const n = a / Math.sqrt(1.0 - Math.pow(e, 2.0) * Math.pow(Math.sin(lat), 2.0));
+  out[0] = lat;
+  out[1] = Math.atan2(y, x);
+  out[2] = p / Math.cos(lat) - n;
+  return out;
+}

@@ -1,0 +1,84 @@
+/**
+ * Helium properties as OSK 3.7 computes them (sim/Helium.HELIUM; digest §2.1): viscosity from a
+ * reduced-state correlation, compressibility from a temperature polynomial, density from
+ * p = ρ·R·T·Z, conductivity from a zero-pressure value plus a density excess term.
+ *
+ * The operations follow the reference order so the results agree to the last bit where the
+ * math library does.
+ */
+
+export interface HeliumProps {
+  /** Dynamic viscosity [Pa·s]. */
+  eta: number;
+  /** Kinematic viscosity [m²/s]. */
+  nue: number;
+  /** Compressibility factor [-]. */
+  z: number;
+  /** Density [kg/m³]. */
+  rho: number;
+  /** Thermal conductivity [W/(m·K)]. */
+  lambda: number;
+}
+
+/** Specific gas constant of helium used throughout OSK [J/(kg·K)]. */
+export const R_HELIUM = 2077;
+/** Isochoric heat capacity of helium in Helium.java and the bottle [J/(kg·K)]. */
+export const CV_HELIUM = 3146.5;
+/** Isobaric heat capacity the gas-side models use [J/(kg·K)] (Helium.java has 5223.5, unused). */
+export const CP_HELIUM = 5223.2;
+
+const XI = 671741.8271;
+const ROKR = 69.45;
+const LR = 1.38;
+const GAMMA = 323.4165875;
+
+/**
+ * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
+ * Shared with the bottle's pressure search.
+ */
+export function compressibilityFactor(tK: number): number {
+  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * Math.pow(tK, 2);
+  return f - 4.595341e-12 * Math.pow(tK, 3);
+}
+
+/** Fortran SIGN(1, x): +1 for x ≥ 0 (including 0), −1 otherwise. */
+function signOf(x: number): number {
+  return x >= 0 ? 1 : -1;
+}
+
+export function helium(pPa: number, tK: number, out?: HeliumProps): HeliumProps {
+  const r = out ?? { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+  const pBar = pPa / 1e5;
+
+  // Zero-pressure viscosity.
+  const pred = pBar / 2.27;
+  const tred = tK / 5.19;
+  let xi0 = 0.807 * Math.pow(tred, 0.618) - 0.357 * Math.exp(-0.449 * tred);
+  xi0 = xi0 + 0.018;
+  let fq0 = 1.22 * Math.pow(LR, 0.15);
+  fq0 = fq0 * (1 + 0.00385 * Math.pow(Math.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
+  const eta0 = (xi0 * fq0) / XI;
+
+  // Pressure correction of the viscosity.
+  const a = (0.001245 * Math.exp(5.1726 * Math.pow(tred, -0.3286))) / tred;
+  const b = a * (1.6553 * tred - 1.2723);
+  const c = 0.4489 / tred;
+  const d = (1.7368 * Math.exp(2.231 * Math.pow(tred, -7.6351))) / tred;
+  const e = 1.3088;
+  const f = 0.9425 * Math.exp(-0.1853 * Math.pow(tred, 0.4489));
+  const xi =
+    xi0 * (1 + (a * Math.pow(pred, e)) / (b * Math.pow(pred, f) + Math.pow(1 + c * Math.pow(pred, d), -1)));
+  const fq = 1 + (fq0 - 1) * (Math.pow(xi / xi0, -1) - 0.007 * Math.pow(Math.log(xi / xi0), 4));
+  r.eta = (xi * fq) / XI;
+
+  r.z = 1.0 + compressibilityFactor(tK) * pBar;
+  // p is rebuilt from bar as the reference does (pPa/1e5*1e5 need not equal pPa).
+  r.rho = (pBar * 1e5) / (R_HELIUM * tK * r.z);
+
+  const lambda0 = eta0 * 2.5 * CV_HELIUM * 0.99;
+  const rhoRed = r.rho / ROKR;
+  r.lambda = lambda0 + (0.121 * (Math.exp(0.15 * rhoRed) - 1)) / (GAMMA * Math.pow(0.301, 5));
+
+  r.nue = r.eta / r.rho;
+  return r;
+}
