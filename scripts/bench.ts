@@ -3,6 +3,7 @@
  * table, and the memory of a long run. Prints `<case>: <N> steps/s, <us> us/step, peak heap <MB> MB`.
  */
 import { readFileSync } from 'node:fs';
+import { getHeapStatistics } from 'node:v8';
 import { loadSimulation } from '../worker/kernel/simulation.js';
 import { SimLog } from '../worker/kernel/log.js';
 
@@ -20,11 +21,11 @@ function bench(name: string, file: string, steps: number): void {
   sim.start();
   for (let i = 0; i < steps; i++) {
     sim.step();
-    if ((i & 1023) === 0) peak = Math.max(peak, process.memoryUsage().heapUsed);
+    if ((i & 1023) === 0) peak = Math.max(peak, getHeapStatistics().used_heap_size);
   }
   sim.finish();
   const ms = performance.now() - t0;
-  peak = Math.max(peak, process.memoryUsage().heapUsed);
+  peak = Math.max(peak, getHeapStatistics().used_heap_size);
   const rate = Math.round((steps / ms) * 1000);
   console.log(`${name}: ${rate} steps/s, ${((ms * 1000) / steps).toFixed(1)} us/step, peak heap ${(peak / 2 ** 20).toFixed(1)} MB (${steps} steps, ${(bytes / 1024).toFixed(0)} KiB table)`);
 }

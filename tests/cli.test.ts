@@ -70,7 +70,7 @@ describe('osk-sim', () => {
 describe('osk-sim bad input: one clear message, exit 2, no stack trace', () => {
   const cases: [string, string | null, RegExp][] = [
     ['missing file', null, /missing\.xml: cannot read input file: file not found/],
-    ['empty file', '', /empty\.xml.*empty/i],
+    ['empty file', '', /empty-file\.xml.*empty/i],
     ['not XML', 'this is not xml at all', /not-xml\.xml/],
     ['truncated', engineOnXml.slice(0, 5000), /truncated\.xml:\d+/],
     ['DOCTYPE', '<?xml version="1.0"?><!DOCTYPE lolz [<!ENTITY lol "lol">]><OpenSimKitConfigFile/>', /DOCTYPE/],
@@ -113,10 +113,10 @@ describe('osk-sim bad input: one clear message, exit 2, no stack trace', () => {
   });
 
   it('--lenient turns an unknown variable into a warning', () => {
-    const file = variant('lenient.xml', (x) => x.replace('<variable name="mass" unit="kg">28.0</variable>', '<variable name="massx" unit="kg">28.0</variable>'));
+    const file = variant('lenient.xml', (x) => x.replace('<variable name="mass" unit="kg">28.0</variable>', '<variable name="mass" unit="kg">28.0</variable><variable name="colour">red</variable>'));
     const r = runCli([file, join(dir, 'lenient-out.txt'), '--steps', '1', '--lenient']);
     expect(r.status).toBe(0);
-    expect(r.stderr).toMatch(/Warning: .*00_HPBottle has no variable "massx"; ignored \(--lenient\)/);
+    expect(r.stderr).toMatch(/Warning: .*00_HPBottle has no variable "colour"; ignored \(--lenient\)/);
   });
 
   it('rejects bad options with usage', () => {

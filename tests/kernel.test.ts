@@ -17,7 +17,9 @@ function system(models: string, extra = '', log = '<entry model="B" variable="va
   </system>
   <models>${models}</models>
   ${extra}
-  <logOutput start="0" end="1" factor="${factor}" delimiter="\\t">${log}</logOutput>
+  <logOutput start="0" end="1" factor="${factor}" delimiter="\\t">
+    <entry model="timeHandler" variable="simulatedMissionTime" header="Mission Time" format="%1$tFT%1$tH:%1$tM:%1$tS.%1$tL"/>
+    ${log}</logOutput>
 </OpenSimKitConfigFile>`;
 }
 

@@ -43,7 +43,7 @@ interface Digits {
 }
 
 const bitsView = new DataView(new ArrayBuffer(8));
-/** Doubles up to 2^62 have binExp ≤ 62; beyond that FloatingDecimal never takes the integer path. */
+/** FloatingDecimal's exact-integer path covers binExp ≤ 62 (values below 2^63). */
 const MAX_SMALL_BIN_EXP = 62;
 const TWO_53 = 2 ** 53;
 /** Bit length of 5^k as FloatingDecimal tabulates it (k ≤ 26), 3k beyond. */
@@ -220,7 +220,7 @@ export function javaDoubleToString(x: number): string {
 // ---------------------------------------------------------------------------------------------
 // Precision (FormattedFloatingDecimal)
 
-/** Rounds half-up to `keep` leading digits (no-op when keep < 0 or ≥ length); returns the new exponent. */
+/** Rounds half-up to `keep` leading digits (none kept when keep < 0 or all when ≥ length: no-op). */
 function applyPrecision(d: Digits, keep: number): Digits {
   const { digits, exp } = d;
   if (keep >= digits.length || keep < 0) return d;
@@ -257,20 +257,22 @@ const ZEROS = POW10.map((_, i) => '0'.repeat(i));
  * to a rounding tie, rounding the binary value to nearest (in doubles) gives the same integer.
  */
 export function javaFixed(x: number, prec: number): string {
-  const a = Math.abs(x);
-  const sign = x < 0 || Object.is(x, -0) ? '-' : '';
+  const neg = x < 0 || (x === 0 && 1 / x < 0);
+  const a = neg ? -x : x;
   if (prec < POW10.length) {
     const p10 = POW10[prec]!;
     const scaled = a * p10;
-    if (scaled < TWO_53 && Math.abs(scaled - Math.floor(scaled) - 0.5) > scaled * 4.5e-16) {
-      const n = Math.round(scaled);
+    const floor = Math.floor(scaled);
+    const off = scaled - floor - 0.5;
+    if (scaled < TWO_53 && (off > 0 ? off : -off) > scaled * 4.5e-16) {
+      const n = off > 0 ? floor + 1 : floor;
       const int = Math.floor(n / p10);
-      if (prec === 0) return sign + int;
-      const frac = String(n - int * p10);
-      return sign + int + '.' + ZEROS[prec - frac.length] + frac;
+      if (prec === 0) return neg ? '-' + int : '' + int;
+      const frac = '' + (n - int * p10);
+      return (neg ? '-' : '') + int + '.' + ZEROS[prec - frac.length] + frac;
     }
   }
-  return sign + fixedSlow(a, prec);
+  return (neg ? '-' : '') + fixedSlow(a, prec);
 }
 
 /** d.ddd and the exponent text (sign and at least two digits) of a non-negative finite value. */

@@ -7,7 +7,7 @@ import { readOskXml } from './xml-reader.js';
 import { buildSystem, type BuiltSystem, type LoggedColumn } from './build.js';
 import { OskRunError } from './errors.js';
 import { SimLog } from './log.js';
-import type { Model } from './model.js';
+import type { Model, ModelClass } from './model.js';
 import { TableWriter, type TableColumn } from './table-writer.js';
 import type { InstanceRegistry, SimState, SimulationApi, TableColumnInfo, TelemetryFrame } from './simulation-types.js';
 import type { SimConfig } from './config.js';
@@ -31,11 +31,12 @@ export function loadSimulation(xmlText: string, file: string, options: LoadOptio
 
 type Fields = Record<string, unknown>;
 
+/** Returns the first non-finite double variable of a model ("x" or "x[3]"), or null. */
+type FiniteProbe = (model: object) => string | null;
+
 interface FiniteCheck {
-  readonly model: string;
-  readonly field: string;
-  readonly target: Fields;
-  readonly isArray: boolean;
+  readonly model: Model;
+  readonly probe: FiniteProbe;
 }
 
 export class Simulation implements SimulationApi {
@@ -182,29 +183,25 @@ export class Simulation implements SimulationApi {
     return true;
   }
 
+  /** Ends the run; the host reports the error (it is not logged here, to be said once). */
   private fail(message: string, model?: string, variable?: string): never {
-    this.log.error(message, model ?? 'SimKernel');
     this.finish();
     throw new OskRunError(message, model, variable);
   }
 
   private checkFinite(): void {
     for (const c of this.finiteChecks) {
-      const v = c.target[c.field];
-      if (c.isArray) {
-        const arr = v as number[];
-        for (let i = 0; i < arr.length; i++) {
-          if (!Number.isFinite(arr[i])) this.failNonFinite(c, `${c.field}[${i}]`, arr[i]!);
-        }
-      } else if (!Number.isFinite(v)) {
-        this.failNonFinite(c, c.field, v as number);
-      }
+      const what = c.probe(c.model);
+      if (what !== null) this.failNonFinite(c.model.name, what);
     }
   }
 
-  private failNonFinite(c: FiniteCheck, what: string, value: number): never {
+  private failNonFinite(model: string, what: string): never {
+    const m = /^(\w+)(?:\[(\d+)\])?$/.exec(what)!;
+    const raw = (this.instances.get(model)!.target as Fields)[m[1]!];
+    const value = m[2] === undefined ? raw : (raw as number[])[Number(m[2])];
     this.frozen = true;
-    this.fail(`Model '${c.model}': variable ${what} became ${value} in step ${this._steps}; run stopped, the table ends with the last finite state (step ${this._steps - 1}).`, c.model, what);
+    this.fail(`Model '${model}': variable ${what} became ${value} in step ${this._steps}; run stopped, the table ends with the last finite state (step ${this._steps - 1}).`, model, what);
   }
 
   private emitFrame(): void {
@@ -242,15 +239,27 @@ function toFrameNumber(v: unknown): number {
   return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
 }
 
-function collectFiniteChecks(models: readonly Model[]): FiniteCheck[] {
-  const checks: FiniteCheck[] = [];
-  for (const m of models) {
-    const d = (m.constructor as unknown as { descriptor: { variables: Record<string, { type: string }> } }).descriptor;
-    for (const [field, spec] of Object.entries(d.variables)) {
-      if (spec.type === 'double' || spec.type === 'double[]') {
-        checks.push({ model: m.name, field, target: m as unknown as Fields, isArray: spec.type === 'double[]' });
-      }
-    }
+const probes = new WeakMap<object, FiniteProbe>();
+
+/**
+ * One compiled probe per model class: fixed property names keep the reads monomorphic, which
+ * makes checking every double of every model after each step cheap.
+ */
+function finiteProbe(cls: ModelClass): FiniteProbe {
+  let probe = probes.get(cls);
+  if (probe) return probe;
+  const body: string[] = [];
+  for (const [field, spec] of Object.entries(cls.descriptor.variables)) {
+    const key = JSON.stringify(field);
+    if (spec.type === 'double') body.push(`if (!Number.isFinite(m[${key}])) return ${key};`);
+    if (spec.type === 'double[]') body.push(`for (let i = 0, a = m[${key}]; i < a.length; i++) if (!Number.isFinite(a[i])) return ${key} + '[' + i + ']';`);
   }
-  return checks;
+  body.push('return null;');
+  probe = new Function('m', body.join('\n')) as FiniteProbe;
+  probes.set(cls, probe);
+  return probe;
+}
+
+function collectFiniteChecks(models: readonly Model[]): FiniteCheck[] {
+  return models.map((model) => ({ model, probe: finiteProbe(model.constructor as ModelClass) }));
 }

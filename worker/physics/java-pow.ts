@@ -106,6 +106,29 @@ function ddExp(ah: number, al: number): void {
   R[1] *= p;
 }
 
+/**
+ * x^n for a small integer n ≥ 0, correctly rounded, as Java's Math.pow gives it. V8 multiplies
+ * repeatedly and is one ulp off for about 10% of arguments when n ≥ 3 (visible in the tank's
+ * trace at engine-on step 5); the product is carried in double-double precision instead.
+ */
+export function javaPowInt(x: number, n: number): number {
+  // Up to n = 2 a single rounding is exact already.
+  if (n === 0) return 1;
+  if (n === 1) return x;
+  if (n === 2) return x * x;
+  let hi = x;
+  let lo = 0;
+  for (let k = 1; k < n; k++) {
+    twoProd(hi, x);
+    const p = R[0];
+    const e = R[1] + lo * x;
+    hi = p + e;
+    lo = e - (hi - p);
+  }
+  // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
+  return Number.isFinite(hi) ? hi : Math.pow(x, n);
+}
+
 /** The correctly rounded x^y where that is cheap to guarantee; Math.pow at the edges. */
 export function javaPow(x: number, y: number): number {
   if (y === 2) return x * x;

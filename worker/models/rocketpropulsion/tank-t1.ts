@@ -21,6 +21,7 @@ import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { helium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
 import type { HeliumProps } from '../../physics/helium.js';
+import { javaPowInt } from '../../physics/java-pow.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
 const R_OX_VAPOUR = 90.372;
@@ -61,36 +62,8 @@ function oxVapourCoefficients(t: number): [number, number] {
   return [-1741.348, 8.814];
 }
 
-const SPLIT = 134217729; // 2^27 + 1, Veltkamp splitting of a double into two 26-bit halves
-
-/**
- * x^n for a small integer n ≥ 0, correctly rounded, as Java's Math.pow gives it (HotSpot's pow
- * is correctly rounded in practice). V8's Math.pow with an integer exponent multiplies
- * repeatedly and is one ulp off for about 10% of arguments when n ≥ 3, which the reference
- * traces show (step 5 of engine-on). The product is carried in double-double precision.
- */
-function powi(x: number, n: number): number {
-  if (n === 0) return 1;
-  let hi = x;
-  let lo = 0;
-  const cx = SPLIT * x;
-  const xh = cx - (cx - x);
-  const xl = x - xh;
-  for (let k = 1; k < n; k++) {
-    const p = hi * x;
-    const ch = SPLIT * hi;
-    const hh = ch - (ch - hi);
-    const hl = hi - hh;
-    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
-    hi = p + e;
-    lo = e - (hi - p);
-  }
-  // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
-  return Number.isFinite(hi) ? hi : Math.pow(x, n);
-}
-
 function oxLiquidDensity(t: number): number {
-  return 2066.0 + RHO_OX_D * t + RHO_OX_E * powi(t, 2);
+  return 2066.0 + RHO_OX_D * t + RHO_OX_E * javaPowInt(t, 2);
 }
 
 function fuLiquidDensity(t: number): number {
@@ -100,7 +73,7 @@ function fuLiquidDensity(t: number): number {
 /** Σ c[i]·x^i over the 8 coefficients, summed in OSK's order. */
 function powerSeries(c: readonly number[], x: number): number {
   let s = 0;
-  for (let i = 0; i < N_COEFF; i++) s = s + c[i]! * powi(x, i);
+  for (let i = 0; i < N_COEFF; i++) s = s + c[i]! * javaPowInt(x, i);
   return s;
 }
 
@@ -125,8 +98,8 @@ function convection(
   c: number,
   exp: number,
 ): number {
-  let gr = G_LOAD * powi(len, 3) * (tw - t);
-  gr = gr / ((powi(nue, 2) * (tw + t)) / 2);
+  let gr = G_LOAD * javaPowInt(len, 3) * (tw - t);
+  gr = gr / ((javaPowInt(nue, 2) * (tw + t)) / 2);
   gr = Math.abs(gr);
   const nu = c * Math.pow(gr * pr, exp);
   const alpha = (nu * lambda) / len;
@@ -566,27 +539,27 @@ export class TankT1 extends Model {
 
     // Transport properties.
     const etaOxGas = (-1.241265 + 8.57137e-3 * y1) * 1e-5;
-    let etaOxLiq = 7.533e-3 - 6.167e-5 * y4 + 2.055e-7 * powi(y4, 2);
-    etaOxLiq = etaOxLiq - 3.234e-10 * powi(y4, 3) + 1.966e-13 * powi(y4, 4);
+    let etaOxLiq = 7.533e-3 - 6.167e-5 * y4 + 2.055e-7 * javaPowInt(y4, 2);
+    etaOxLiq = etaOxLiq - 3.234e-10 * javaPowInt(y4, 3) + 1.966e-13 * javaPowInt(y4, 4);
     const heOx = helium(pHeOx, y1, this.heOx);
     let etaGasOx = heOx.eta * xHe * SQRT_M_HELIUM;
     etaGasOx = etaGasOx + etaOxGas * xOx * SQRT_M_OXIDIZER;
     etaGasOx = etaGasOx / (xHe * SQRT_M_HELIUM + xOx * SQRT_M_OXIDIZER);
-    const lamOxLiq = -0.13791 + 2.3304e-3 * y4 - 4.7897e-6 * powi(y4, 2);
+    const lamOxLiq = -0.13791 + 2.3304e-3 * y4 - 4.7897e-6 * javaPowInt(y4, 2);
     const lamOxVap = 0.08223 - 2.026e-4 * y1;
     const lamGasOx = lamOxVap * xOx + heOx.lambda * xHe;
 
     const heFu = helium(y9, y11, this.heFu);
-    const lamFuLiq = 0.14246 + 9.211e-4 * y12 - 1.9029e-6 * powi(y12, 2);
-    let etaFuLiq = 36.77076 - 0.385516 * y12 + 1.263832e-3 * powi(y12, 2);
-    etaFuLiq = etaFuLiq - 1.40667e-6 * powi(y12, 3);
+    const lamFuLiq = 0.14246 + 9.211e-4 * y12 - 1.9029e-6 * javaPowInt(y12, 2);
+    let etaFuLiq = 36.77076 - 0.385516 * y12 + 1.263832e-3 * javaPowInt(y12, 2);
+    etaFuLiq = etaFuLiq - 1.40667e-6 * javaPowInt(y12, 3);
     etaFuLiq = Math.pow(10, etaFuLiq);
 
     // Heat capacities and Prandtl numbers.
-    let cpLiqOx = -1.78232e4 + 1.9312e2 * y4 - 0.65038 * powi(y4, 2);
-    cpLiqOx = cpLiqOx + 7.4106e-4 * powi(y4, 3);
-    const cpLiqFu = 2.7331e3 - 7.2365e-2 * y12 + 2.4762e-3 * powi(y12, 2);
-    const cpOxVap = 361.7617 + 2.035667 * y1 - 1.248147e-3 * powi(y1, 2);
+    let cpLiqOx = -1.78232e4 + 1.9312e2 * y4 - 0.65038 * javaPowInt(y4, 2);
+    cpLiqOx = cpLiqOx + 7.4106e-4 * javaPowInt(y4, 3);
+    const cpLiqFu = 2.7331e3 - 7.2365e-2 * y12 + 2.4762e-3 * javaPowInt(y12, 2);
+    const cpOxVap = 361.7617 + 2.035667 * y1 - 1.248147e-3 * javaPowInt(y1, 2);
     const cvOxVap = cpOxVap - R_OX_VAPOUR;
     const cpGasOx = (CP_HELIUM * y0 + cpOxVap * mdo) / (y0 + mdo);
     const prGasOx = (cpGasOx * etaGasOx) / lamGasOx;
@@ -642,7 +615,7 @@ export class TankT1 extends Model {
     const MPTWGB = (this.MTWGB - this.MTWGBA) / dtPrev;
 
     const ko = mdo * cvOxVap + y0 * CV_HELIUM;
-    const lO = hInOx - y1 * CV_HELIUM + (ko * y3 * y2 * R_HELIUM) / powi(rMix * (y0 + mdo), 2);
+    const lO = hInOx - y1 * CV_HELIUM + (ko * y3 * y2 * R_HELIUM) / javaPowInt(rMix * (y0 + mdo), 2);
     const vRateFu = (RHO_FU_D * vLiqFu * sumLiqFu) / (y[19]! * cpLiqFu * rhoLiqFu) + vOutFu;
     const fb = (vRateFu * y11) / y13;
 

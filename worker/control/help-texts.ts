@@ -1,0 +1,214 @@
+/**
+ * Help texts of the command engine, written for osk-web from the manual's command reference
+ * (§9): what each command does here, with examples that work on the reference rocket stage.
+ */
+
+export interface CommandHelp {
+  /** One line for the `help` list. */
+  readonly summary: string;
+  /** The text of `help <command>`. */
+  readonly details: string;
+}
+
+const INSTANCE =
+  '<instance> is the name of a model ("00_HPBottle"), of a port of a model ' +
+  '("00_HPBottle.outputPort"), "SimKernel" or "timeHandler". It is case sensitive; ' +
+  '"help models" lists them all.';
+const FIELD =
+  '<field> is the name of a variable of that instance. It is case sensitive; ' +
+  '"help <instance>" lists its Manipulatables and Readables.';
+const POSITION = '<position> is the index in the one-dimensional array; the first element is 0.';
+const BETWEEN_STEPS =
+  'The value takes effect at the next step boundary: commands are applied between two time ' +
+  'steps, never inside one, also while the simulation runs.';
+
+/** Keyed by the upper-case command name, in the order `help` lists them. */
+export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
+  CALL: {
+    summary: 'Calls a callable method of an instance.',
+    details: lines(
+      'call <instance> <method>',
+      '',
+      'Calls a callable method of an instance. Only methods without parameters can be called; ' +
+        'every model has "init", which re-initialises it from its current variables.',
+      '',
+      INSTANCE,
+      '',
+      '<method> is the name of the method. It is case sensitive; "help <instance>" lists the ' +
+        'Callables.',
+      '',
+      'Example:',
+      'call 00_HPBottle init',
+    ),
+  },
+  DISCONNECT: {
+    summary: 'Disconnects this client from the simulator, which goes on running.',
+    details: lines(
+      'disconnect',
+      '',
+      'Disconnects this client (the MMI, the console or a network client) from the simulator. ' +
+        'The simulator goes on in its current state and other clients stay connected.',
+    ),
+  },
+  GET: {
+    summary: 'Gets the value of a variable.',
+    details: lines(
+      'get <instance> <field>',
+      '',
+      'Returns the value of a variable (Manipulatable or Readable), printed as Java prints it. ' +
+        'For an array it returns all elements.',
+      '',
+      INSTANCE,
+      '',
+      FIELD,
+      '',
+      'Examples:',
+      'get 00_HPBottle ptotal',
+      'get 02_Pipe temperatures',
+      'get timeHandler simulatedMissionTime',
+    ),
+  },
+  GETA: {
+    summary: 'Gets the value of one element of a one-dimensional array.',
+    details: lines(
+      'geta <instance> <field> <position>',
+      '',
+      'Returns the value of one element of a one-dimensional array variable.',
+      '',
+      INSTANCE,
+      '',
+      FIELD,
+      '',
+      POSITION,
+      '',
+      'Examples:',
+      'geta 02_Pipe temperatures 0',
+      'geta 02_Pipe temperatures 9',
+      'geta 02_Pipe temperatures 10   (an error: the ten elements are 0 to 9)',
+    ),
+  },
+  HELP: {
+    summary: 'Prints information about the commands and the simulator.',
+    details: lines(
+      'help',
+      'help <command name>',
+      'help <instance>',
+      'help <simulator information>',
+      '',
+      'Prints information about the simulator.',
+      '',
+      'help: the list of all commands.',
+      'help <command name>: how to use that command.',
+      'help <instance>: the Manipulatables, Readables and Callables of that instance.',
+      'help <simulator information>: one of',
+      '  Components (or Models): the names of all instances and their classes.',
+      '  Manipulatables: all variables that set can change, by class, with their types.',
+      '  Readables: all variables that can only be read, by class, with their types.',
+      '  Callables: all methods that call can invoke, by class.',
+      '  Version: the version of the simulator.',
+      '',
+      'Examples:',
+      'help',
+      'help get',
+      'help 00_HPBottle',
+      'help components',
+      'help manipulatables',
+      'help readables',
+      'help callables',
+      'help version',
+    ),
+  },
+  PAUSE: {
+    summary: 'Holds a running simulation (the same as stop).',
+    details: lines(
+      'pause',
+      '',
+      'Holds a running simulation after the current time step; "resume" continues it. ' +
+        'This is the same as "stop".',
+    ),
+  },
+  RESUME: {
+    summary: 'Continues a held simulation.',
+    details: lines(
+      'resume',
+      '',
+      'Continues a simulation held by "stop" or "pause" from where it was held.',
+    ),
+  },
+  RUN: {
+    summary: 'Starts the simulation.',
+    details: lines(
+      'run',
+      '',
+      'Starts the simulation: writes the table header and the initial row, then steps until ' +
+        'it is held or shut down. A simulation can be started once.',
+    ),
+  },
+  SET: {
+    summary: 'Sets the value of a manipulatable variable.',
+    details: lines(
+      'set <instance> <field> <value>',
+      '',
+      'Sets the value of a manipulatable variable. ' + BETWEEN_STEPS,
+      '',
+      INSTANCE,
+      '',
+      FIELD,
+      '',
+      '<value> is the new value: a number, true or false, or a text without blanks. ' +
+        'A model does not re-run its "init" by itself; use call for that.',
+      '',
+      'Examples:',
+      'set 00_HPBottle mass 1000',
+      'set 00_HPBottle description test',
+    ),
+  },
+  SETA: {
+    summary: 'Sets one element of a manipulatable one-dimensional array.',
+    details: lines(
+      'seta <instance> <field> <position> <value>',
+      '',
+      'Sets the value of one element of a manipulatable one-dimensional array. ' + BETWEEN_STEPS,
+      '',
+      INSTANCE,
+      '',
+      FIELD,
+      '',
+      POSITION,
+      '',
+      '<value> is the new value of the element.',
+      '',
+      'Examples:',
+      'seta 02_Pipe temperatures 0 300',
+      'seta 02_Pipe temperatures 9 280',
+      'seta 02_Pipe temperatures 10 300   (an error: the ten elements are 0 to 9)',
+    ),
+  },
+  SHUTDOWN: {
+    summary: 'Finishes the simulation and closes the simulator.',
+    details: lines(
+      'shutdown',
+      '',
+      'Finishes the simulation (the last row and the footer of the result table are written) ' +
+        'and closes the simulator; every client is disconnected.',
+    ),
+  },
+  STOP: {
+    summary: 'Holds a running simulation; resume continues it.',
+    details: lines(
+      'stop',
+      '',
+      'Holds a running simulation after the current time step; "resume" continues it. ' +
+        'Use "shutdown" to finish the result table.',
+    ),
+  },
+};
+
+export const HELP_FOOTER = lines(
+  'Type "help <command name>" for detailed information about the command.',
+  'Type "help help" for more information.',
+);
+
+function lines(...l: string[]): string {
+  return l.join('\n');
+}

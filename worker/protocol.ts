@@ -1,0 +1,85 @@
+/**
+ * Every message between the UI thread and the simulator (the in-page Web Worker, or the remote
+ * adapter that stands in for it). Nothing else crosses that boundary.
+ *
+ * Telemetry contract (stated once, read by every consumer): a row is one simulation step, its
+ * mission time in ms since the Unix epoch, and one value per column — first the logged columns
+ * of the result table in table order, then the subscribed variables in subscription order.
+ * Non-numeric values are NaN. A batch carries every step since the previous batch.
+ */
+import type { LogLevel } from './kernel/log.js';
+import type { Pacing, RunnerStatus } from './control/run-control-types.js';
+
+/** A telemetry column: a logged table column or a subscribed variable. */
+export interface ColumnInfo {
+  /** The result-table header (for subscriptions: MODEL-VARIABLE upper-cased, as OSK names them). */
+  readonly header: string;
+  readonly model: string;
+  readonly variable: string;
+  readonly unit?: string;
+}
+
+/** A readable numeric variable of an instance, offered by the Plot dialog. */
+export interface VariableInfo {
+  readonly name: string;
+  readonly unit?: string;
+}
+
+export interface InstanceInfo {
+  readonly name: string;
+  readonly className: string;
+  readonly variables: readonly VariableInfo[];
+}
+
+export type UiToSim =
+  | { readonly type: 'load'; readonly xml: string; readonly file: string }
+  /** A console line; the reply carries the same id. */
+  | { readonly type: 'command'; readonly line: string; readonly id: number }
+  | { readonly type: 'set-pacing'; readonly pacing: Pacing }
+  /** Adds a variable to every following telemetry row. */
+  | { readonly type: 'subscribe'; readonly instance: string; readonly variable: string }
+  /**
+   * Holds the run (as `stop` does) once it has done this many steps, so that a run can be
+   * compared with `osk-sim --steps N`: the hold happens between steps, never mid-step.
+   */
+  | { readonly type: 'stop-at'; readonly step: number }
+  /** Asks for the result table written so far. */
+  | { readonly type: 'get-table' };
+
+export type SimToUi =
+  | {
+      readonly type: 'loaded';
+      readonly file: string;
+      readonly columns: readonly ColumnInfo[];
+      readonly instances: readonly InstanceInfo[];
+      /** The input's timeHandler interval in ms (what the "input interval" pacing honours). */
+      readonly intervalMs: number;
+    }
+  /** The input could not be loaded; the message is the reader's ("file:line: …"). */
+  | { readonly type: 'load-error'; readonly file: string; readonly message: string }
+  | { readonly type: 'reply'; readonly id: number; readonly text: string; readonly ok: boolean }
+  | { readonly type: 'log'; readonly level: LogLevel; readonly text: string; readonly source?: string }
+  | { readonly type: 'status'; readonly status: RunnerStatus }
+  /** A subscription took effect: its column follows the earlier ones in every later row. */
+  | { readonly type: 'subscribed'; readonly instance: string; readonly variable: string; readonly column: ColumnInfo }
+  | { readonly type: 'subscribe-error'; readonly instance: string; readonly variable: string; readonly message: string }
+  | {
+      readonly type: 'telemetry';
+      readonly rows: number;
+      /** Values per row (logged columns + subscriptions at the time of the batch). */
+      readonly width: number;
+      /** Steps done, per row. */
+      readonly steps: Float64Array;
+      /** Mission time in ms since the epoch, per row. */
+      readonly times: Float64Array;
+      /** rows × width values, row-major. Transferred, not copied. */
+      readonly values: Float64Array;
+    }
+  /** The result table as `osk-sim` writes it for the same steps. */
+  | { readonly type: 'table'; readonly file: string; readonly text: string };
+
+/** The transferable buffers of a message (posted as transfer list, not copied). */
+export function transferables(msg: SimToUi): ArrayBuffer[] {
+  if (msg.type !== 'telemetry') return [];
+  return [msg.steps.buffer, msg.times.buffer, msg.values.buffer] as ArrayBuffer[];
+}

@@ -1,0 +1,255 @@
+/**
+ * The module Web Worker that runs the simulator for the browser MMI: it loads an input, drives
+ * it with SimRunner and the command engine, and talks to the UI only through protocol.ts.
+ * Telemetry is batched (at most one message per ~16 ms, buffers transferred); the result table
+ * text is kept so the UI can download it as osk-sim would have written it.
+ */
+import { loadSimulation } from './kernel/simulation.js';
+import { OskInputError } from './kernel/errors.js';
+import { SimLog, type LogMessage } from './kernel/log.js';
+import type { SimulationApi, TelemetryFrame } from './kernel/simulation-types.js';
+import { SimRunner } from './control/runner.js';
+import { CommandEngine } from './control/commands.js';
+import { transferables, type ColumnInfo, type InstanceInfo, type SimToUi, type UiToSim } from './protocol.js';
+
+const BATCH_MS = 16;
+/** Copies of one message passed on before further copies are only counted. */
+const REPEATS_SHOWN = 3;
+const REPEAT_REPORT_MS = 1000;
+const NUMERIC = new Set(['double', 'int', 'long', 'boolean']);
+
+interface Subscription {
+  readonly instance: string;
+  readonly variable: string;
+}
+
+/** One loaded input and everything that belongs to it. */
+class Session {
+  readonly runner: SimRunner;
+  readonly engine: CommandEngine;
+  private readonly table: string[] = [];
+  private readonly subs: Subscription[] = [];
+  private stopAt: number | undefined;
+  private batch = new Batch();
+  private timer: ReturnType<typeof setTimeout> | undefined;
+
+  constructor(
+    readonly sim: SimulationApi,
+    private readonly post: (msg: SimToUi) => void,
+  ) {
+    this.runner = new SimRunner(sim);
+    this.engine = new CommandEngine(sim, this.runner);
+    sim.onTable((chunk) => this.table.push(chunk));
+    sim.onFrame((f) => this.frame(f));
+    this.runner.onStatus((status) => {
+      this.flush();
+      this.post({ type: 'status', status });
+    });
+  }
+
+  get tableText(): string {
+    return this.table.join('');
+  }
+
+  subscribe(instance: string, variable: string): ColumnInfo {
+    const inst = this.sim.instances.get(instance);
+    if (!inst) throw new Error(`The instance "${instance}" is unknown!`);
+    const spec = inst.variables[variable];
+    if (!spec || !NUMERIC.has(spec.type)) throw new Error(`"${instance}.${variable}" is not a numeric variable`);
+    // The batch's row width changes: send the rows of the old width first.
+    this.flush();
+    this.subs.push({ instance, variable });
+    const header = `${instance}-${variable}`.toUpperCase();
+    return spec.unit === undefined ? { header, model: instance, variable } : { header, model: instance, variable, unit: spec.unit };
+  }
+
+  setStopAt(step: number): void {
+    this.stopAt = step;
+  }
+
+  /** Ends the run (last row and footer) and stops sending. */
+  dispose(): void {
+    this.runner.shutdown();
+    clearTimeout(this.timer);
+    this.timer = undefined;
+  }
+
+  private frame(f: TelemetryFrame): void {
+    const row = this.batch.row(f.values.length + this.subs.length, f.step, f.timeMs);
+    row.set(f.values);
+    this.subs.forEach((s, i) => (row[f.values.length + i] = toNumber(this.sim.read(s.instance, s.variable))));
+    this.timer ??= setTimeout(() => this.flush(), BATCH_MS);
+    if (this.stopAt !== undefined && f.step >= this.stopAt) {
+      this.stopAt = undefined;
+      this.runner.pause();
+    }
+  }
+
+  private flush(): void {
+    clearTimeout(this.timer);
+    this.timer = undefined;
+    const msg = this.batch.take();
+    if (msg) this.post(msg);
+  }
+}
+
+/** Rows of one telemetry message, grown as steps arrive. */
+class Batch {
+  private rows = 0;
+  private width = 0;
+  private steps = new Float64Array(64);
+  private times = new Float64Array(64);
+  private values = new Float64Array(0);
+
+  /** The next row's value slots. */
+  row(width: number, step: number, timeMs: number): Float64Array {
+    if (this.rows === 0) {
+      this.width = width;
+      if (this.values.length < this.steps.length * width) this.values = new Float64Array(this.steps.length * width);
+    }
+    if (this.rows === this.steps.length) {
+      this.steps = grow(this.steps, this.rows * 2);
+      this.times = grow(this.times, this.rows * 2);
+      this.values = grow(this.values, this.rows * 2 * width);
+    }
+    this.steps[this.rows] = step;
+    this.times[this.rows] = timeMs;
+    const at = this.rows++ * width;
+    return this.values.subarray(at, at + width);
+  }
+
+  /** The message for the rows so far (its buffers are transferred: start afresh). */
+  take(): SimToUi | undefined {
+    if (this.rows === 0) return undefined;
+    const n = this.rows;
+    const msg: SimToUi = {
+      type: 'telemetry',
+      rows: n,
+      width: this.width,
+      steps: this.steps.slice(0, n),
+      times: this.times.slice(0, n),
+      values: this.values.slice(0, n * this.width),
+    };
+    this.rows = 0;
+    return msg;
+  }
+}
+
+/**
+ * Some models log the same warning on every step (e.g. a pipe's temperature jump); at full
+ * speed that is thousands a second. The first copies pass, the rest are counted and reported
+ * once a second as "(repeated N more times)".
+ */
+class RepeatGate {
+  private readonly seen = new Map<string, { message: LogMessage; copies: number; held: number }>();
+  private timer: ReturnType<typeof setTimeout> | undefined;
+
+  constructor(private readonly pass: (m: LogMessage) => void) {}
+
+  accept(m: LogMessage): void {
+    const key = `${m.level}\u0000${m.source ?? ''}\u0000${m.text}`;
+    const entry = this.seen.get(key) ?? { message: m, copies: 0, held: 0 };
+    this.seen.set(key, entry);
+    if (++entry.copies <= REPEATS_SHOWN) return this.pass(m);
+    entry.held++;
+    this.timer ??= setTimeout(() => this.report(), REPEAT_REPORT_MS);
+  }
+
+  private report(): void {
+    this.timer = undefined;
+    for (const e of this.seen.values()) {
+      if (e.held === 0) continue;
+      this.pass({ ...e.message, text: `${e.message.text} (repeated ${e.held} more times)` });
+      e.held = 0;
+    }
+  }
+}
+
+function grow(a: Float64Array, n: number): Float64Array<ArrayBuffer> {
+  const b = new Float64Array(n);
+  b.set(a);
+  return b;
+}
+
+function toNumber(v: unknown): number {
+  return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
+}
+
+function instancesOf(sim: SimulationApi): InstanceInfo[] {
+  return sim.instances.names().flatMap((name) => {
+    const inst = sim.instances.get(name);
+    if (!inst) return [];
+    const variables = Object.entries(inst.variables)
+      .filter(([, spec]) => NUMERIC.has(spec.type))
+      .map(([v, spec]) => (spec.unit === undefined ? { name: v } : { name: v, unit: spec.unit }));
+    return [{ name, className: inst.className, variables }];
+  });
+}
+
+/** The worker's message loop; `post` is the worker's postMessage (injectable for tests). */
+export function serveSimulator(post: (msg: SimToUi) => void): (msg: UiToSim) => void {
+  let session: Session | undefined;
+
+  const load = (xml: string, file: string) => {
+    const log = new SimLog('info');
+    // Log lines of a replaced session are dropped; those of a failed load still explain it.
+    let live = true;
+    const gate = new RepeatGate((m) => {
+      if (live) post(m.source === undefined ? { type: 'log', level: m.level, text: m.text } : { type: 'log', level: m.level, text: m.text, source: m.source });
+    });
+    log.addSink((m) => gate.accept(m));
+    let sim: SimulationApi;
+    try {
+      sim = loadSimulation(xml, file, { log });
+    } catch (e) {
+      live = false;
+      const message = e instanceof OskInputError ? e.message : `${file}: ${(e as Error).message}`;
+      post({ type: 'load-error', file, message });
+      return;
+    }
+    const previous = session;
+    session = undefined;
+    previous?.dispose();
+    const s = new Session(sim, (msg) => {
+      if (session === s) post(msg);
+    });
+    session = s;
+    post({ type: 'loaded', file, columns: sim.columns, instances: instancesOf(sim), intervalMs: sim.time.interval });
+    post({ type: 'status', status: s.runner.status });
+  };
+
+  return (msg) => {
+    if (msg.type === 'load') return load(msg.xml, msg.file);
+    if (!session) {
+      if (msg.type === 'command') post({ type: 'reply', id: msg.id, text: 'No simulation is loaded.', ok: false });
+      return;
+    }
+    switch (msg.type) {
+      case 'command': {
+        const reply = session.engine.execute(msg.line);
+        post({ type: 'reply', id: msg.id, text: reply.text, ok: reply.ok });
+        return;
+      }
+      case 'set-pacing':
+        return session.runner.setPacing(msg.pacing);
+      case 'subscribe':
+        try {
+          post({ type: 'subscribed', instance: msg.instance, variable: msg.variable, column: session.subscribe(msg.instance, msg.variable) });
+        } catch (e) {
+          post({ type: 'subscribe-error', instance: msg.instance, variable: msg.variable, message: (e as Error).message });
+        }
+        return;
+      case 'stop-at':
+        return session.setStopAt(msg.step);
+      case 'get-table':
+        return post({ type: 'table', file: session.sim.file, text: session.tableText });
+    }
+  };
+}
+
+// Started as a worker (not imported by a test): wire the loop to the worker's message port.
+if (typeof WorkerGlobalScope !== 'undefined' && self instanceof WorkerGlobalScope) {
+  const scope = self as unknown as DedicatedWorkerGlobalScope;
+  const handle = serveSimulator((msg) => scope.postMessage(msg, transferables(msg)));
+  scope.onmessage = (e: MessageEvent<UiToSim>) => handle(e.data);
+}
