@@ -2,10 +2,12 @@
  * Benchmarks (not tests): steps/s of the full 24-model stage with every step logged to a
  * table, and the memory of a long run. Prints `<case>: <N> steps/s, <us> us/step, peak heap <MB> MB`.
  */
+import { spawnSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { getHeapStatistics } from 'node:v8';
 import { loadSimulation } from '../worker/kernel/simulation.js';
 import { SimLog } from '../worker/kernel/log.js';
+import '../tests/helpers/test-models.js';
 
 const MJD_PIN = '23_Environment.timeOriginMJD=56114.54898148148';
 
@@ -30,8 +32,54 @@ function bench(name: string, file: string, steps: number): void {
   console.log(`${name}: ${rate} steps/s, ${((ms * 1000) / steps).toFixed(1)} us/step, peak heap ${(peak / 2 ** 20).toFixed(1)} MB (${steps} steps, ${(bytes / 1024).toFixed(0)} KiB table)`);
 }
 
+/** A long run of a small test system: the heap must not grow with the number of steps. */
+function longRun(steps: number): void {
+  const xml = `<?xml version="1.0"?><OpenSimKitConfigFile>
+    <system><timeHandler><variable name="simulatedMissionTimeString">2010-03-01T22:55:00.000+0000</variable>
+    <variable name="stepSize">1000</variable></timeHandler></system>
+    <models><model name="P" class="test.Provider"/><model name="S" class="test.Subscriber"/></models>
+    <providerSubscriberTable><entry name="e"><provider model="P" variable="vec"/><subscriber model="S" variable="inVec"/></entry></providerSubscriberTable>
+    <meshes><mesh name="m" level="top"><model>P</model><model>S</model></mesh></meshes>
+    <logOutput start="0" end="1" factor="1" delimiter="\\t">
+      <entry model="timeHandler" variable="simulatedMissionTime" header="Mission Time" format="%1$tFT%1$tH:%1$tM:%1$tS.%1$tL"/>
+      <entry model="P" variable="count" format="%6.6f"/><entry model="S" variable="seenVec0"/></logOutput>
+  </OpenSimKitConfigFile>`;
+  const sim = loadSimulation(xml, 'long-run.xml', { log: new SimLog('error') });
+  let rows = 0;
+  sim.onTable(() => rows++);
+  sim.onFrame(() => undefined);
+  sim.start();
+  const heapAt: number[] = [];
+  const t0 = performance.now();
+  for (let i = 1; i <= steps; i++) {
+    sim.step();
+    if (i === steps / 10 || i === steps) {
+      globalThis.gc?.();
+      heapAt.push(getHeapStatistics().used_heap_size / 2 ** 20);
+    }
+  }
+  sim.finish();
+  const ms = performance.now() - t0;
+  console.log(`long run: ${Math.round((steps / ms) * 1000)} steps/s, ${((ms * 1000) / steps).toFixed(2)} us/step, heap ${heapAt[0]!.toFixed(1)} MB after ${steps / 10} steps, ${heapAt[1]!.toFixed(1)} MB after ${steps} steps (${rows} table chunks)`);
+}
+
 const fixtures = new URL('../tests/fixtures/', import.meta.url).pathname;
 const factor1 = (which: string) => `${fixtures}${which}/input.xml`;
 bench('engine-off', factor1('engine-off-factor1'), 20000);
 bench('engine-on', factor1('engine-on'), 300);
 bench('engine-on (warm, 3000 steps)', factor1('engine-on'), 3000);
+longRun(1_000_000);
+
+/** Whole osk-sim processes: the 731-step reference case, and the time to an input error. */
+function processTimes(): void {
+  const cli = new URL('../bin/osk-sim.mjs', import.meta.url).pathname;
+  const time = (args: string[]) => {
+    const t0 = performance.now();
+    spawnSync(process.execPath, [cli, ...args, '--quiet']);
+    return performance.now() - t0;
+  };
+  const best = (args: string[]) => Math.min(time(args), time(args), time(args));
+  console.log(`osk-sim process, engine-off-2012 731 steps: ${best([factor1('engine-off-2012'), '/dev/null', '--steps', '731', '--set', MJD_PIN]).toFixed(0)} ms`);
+  console.log(`osk-sim process, input error (missing file): ${best(['/nonexistent.xml', '/dev/null']).toFixed(0)} ms`);
+}
+processTimes();

@@ -84,7 +84,6 @@ describe('osk-sim bad input: one clear message, exit 2, no stack trace', () => {
     expect(r.stderr).toMatch(expected);
     expect(r.stderr).not.toMatch(/\n\s+at /);
     expect(r.stderr.trim().split('\n')).toHaveLength(1);
-    expect(r.ms).toBeLessThan(5000);
   });
 
   const edits: [string, (x: string) => string, RegExp][] = [
