@@ -57,7 +57,6 @@ export class Simulation implements SimulationApi {
   /** Values of the last finite state, written as the end row when a state turns non-finite. */
   private frameValues: Float64Array;
   private lastFiniteValues: Float64Array;
-  private lastFiniteTimeMs = 0;
   private frozen = false;
 
   constructor(config: SimConfig, options: LoadOptions = {}) {
@@ -95,7 +94,6 @@ export class Simulation implements SimulationApi {
         },
       },
       tableColumns,
-      () => (this.frozen ? this.lastFiniteTimeMs : this.system.time.simulatedMissionTime),
     );
   }
 
@@ -212,7 +210,6 @@ export class Simulation implements SimulationApi {
     // Double buffer: the previous frame's values become the fallback for a non-finite step.
     this.frameValues = this.lastFiniteValues;
     this.lastFiniteValues = values;
-    this.lastFiniteTimeMs = timeMs;
     if (this.frameListeners.length === 0) return;
     const frame: TelemetryFrame = { step: this._steps, timeMs, values };
     for (const l of this.frameListeners) l(frame);

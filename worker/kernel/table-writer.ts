@@ -44,14 +44,10 @@ export class TableWriter {
   private stepcount = 1;
   private startTime = 0;
 
-  /**
-   * `_missionTimeMs` is not used: as in OSK, the mission time is the ordinary column of the
-   * XML's timeHandler entry (header "Mission Time"), so it comes in `columns`.
-   */
+  /** As in OSK, the mission time is an ordinary column (the XML's timeHandler entry). */
   constructor(
     private readonly opts: TableWriterOptions,
     private readonly columns: readonly TableColumn[],
-    _missionTimeMs?: () => number,
   ) {
     this.formatters = columns.map((c) => compileJavaFormat(c.format, c.javaType));
     // TabGenerator compares with the escaped text: only a backslash and a 't' mean TAB.
