@@ -2,7 +2,7 @@
 import { build } from 'esbuild';
 
 await build({
-  entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts', bench: 'scripts/bench.ts' },
+  entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts', bench: 'scripts/bench.ts', 'bench-server': 'scripts/bench-server.ts' },
   outdir: 'dist',
   outExtension: { '.js': '.mjs' },
   bundle: true,

@@ -220,7 +220,10 @@ export class CommandEngine implements CommandExecutor {
     const spec = Object.hasOwn(inst.variables, field) ? inst.variables[field] : undefined;
     if (spec) return spec;
     if (this.sim.instances.get(`${inst.name}.${field}`)) {
-      throw new Refusal(`Error: The field "${field}" of class "${inst.className}" is a port; address it as the instance "${inst.name}.${field}"!`);
+      throw new Refusal(
+        `Error: The field "${field}" of class "${inst.className}" is a port; ` +
+          `address it as the instance "${inst.name}.${field}"!`,
+      );
     }
     throw new Refusal(`Error: The field "${field}" does not exist in class "${inst.className}"!`);
   }
