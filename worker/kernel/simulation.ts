@@ -48,7 +48,6 @@ export class Simulation implements SimulationApi {
   private _steps = 0;
   /** OSK's `time`: start-of-step epoch seconds, accumulated by += dt as the Java loop does. */
   private simTime = 0;
-  private readonly dt: number;
   private readonly table: TableWriter;
   private readonly frameListeners: ((f: TelemetryFrame) => void)[] = [];
   private readonly tableListeners: ((chunk: string) => void)[] = [];
@@ -65,7 +64,6 @@ export class Simulation implements SimulationApi {
     this.system = buildSystem(config, { sets: options.sets ?? [], lenient: options.lenient ?? false, log: this.log });
     this.logged = this.system.columns;
     this.columns = this.logged.map((c) => (c.spec.unit === undefined ? { header: c.header, model: c.model, variable: c.variable } : { header: c.header, model: c.model, variable: c.variable, unit: c.spec.unit }));
-    this.dt = this.system.time.stepSize / 1000;
     this.frameValues = new Float64Array(this.logged.length);
     this.lastFiniteValues = new Float64Array(this.logged.length);
     this.finiteChecks = collectFiniteChecks(this.system.models);
@@ -139,7 +137,8 @@ export class Simulation implements SimulationApi {
   step(): void {
     if (this._state !== 'RUNNING') throw new Error(`cannot step: the simulation is ${this._state}`);
     const time = this.simTime;
-    const dt = this.dt;
+    // Read each step: `set timeHandler stepSize` between steps changes the step length.
+    const dt = this.system.time.stepSize / 1000;
     for (const m of this.system.timeStepModels) {
       if (m.timeStep(time, dt) !== 0) this.fail(`Model '${m.name}' - timestep error! time: ${time}`, m.name);
     }
