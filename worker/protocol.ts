@@ -76,7 +76,7 @@ export type SimToUi =
       readonly values: Float64Array;
     }
   /** The result table as `osk-sim` writes it for the same steps. */
-  | { readonly type: 'table'; readonly file: string; readonly text: string };
+  | { readonly type: 'table'; readonly file: string; readonly blob: Blob };
 
 /** The transferable buffers of a message (posted as transfer list, not copied). */
 export function transferables(msg: SimToUi): ArrayBuffer[] {

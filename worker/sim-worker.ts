@@ -2,7 +2,7 @@
  * The module Web Worker that runs the simulator for the browser MMI: it loads an input, drives
  * it with SimRunner and the command engine, and talks to the UI only through protocol.ts.
  * Telemetry is batched (at most one message per ~16 ms, buffers transferred); the result table
- * text is kept so the UI can download it as osk-sim would have written it.
+ * is kept so the UI can download it as osk-sim would have written it.
  */
 import { loadSimulation } from './kernel/simulation.js';
 import { OskInputError } from './kernel/errors.js';
@@ -27,7 +27,7 @@ interface Subscription {
 class Session {
   readonly runner: SimRunner;
   readonly engine: CommandEngine;
-  private readonly table: string[] = [];
+  private readonly table = new TableText();
   private readonly subs: Subscription[] = [];
   private stopAt: number | undefined;
   private batch = new Batch();
@@ -39,7 +39,7 @@ class Session {
   ) {
     this.runner = new SimRunner(sim);
     this.engine = new CommandEngine(sim, this.runner);
-    sim.onTable((chunk) => this.table.push(chunk));
+    sim.onTable((chunk) => this.table.add(chunk));
     sim.onFrame((f) => this.frame(f));
     this.runner.onStatus((status) => {
       this.flush();
@@ -47,8 +47,8 @@ class Session {
     });
   }
 
-  get tableText(): string {
-    return this.table.join('');
+  get tableBlob(): Blob {
+    return this.table.blob();
   }
 
   subscribe(instance: string, variable: string): ColumnInfo {
@@ -90,6 +90,34 @@ class Session {
     this.timer = undefined;
     const msg = this.batch.take();
     if (msg) this.post(msg);
+  }
+}
+
+/**
+ * The result table as written so far. Long runs write hundreds of MB: the text is moved into
+ * Blobs (which the browser may keep outside the JS heap) every megabyte.
+ */
+class TableText {
+  private readonly parts: Blob[] = [];
+  private pending: string[] = [];
+  private pendingLength = 0;
+
+  add(chunk: string): void {
+    this.pending.push(chunk);
+    this.pendingLength += chunk.length;
+    if (this.pendingLength >= 1 << 20) this.seal();
+  }
+
+  blob(): Blob {
+    this.seal();
+    return new Blob(this.parts, { type: 'text/plain' });
+  }
+
+  private seal(): void {
+    if (this.pending.length === 0) return;
+    this.parts.push(new Blob(this.pending));
+    this.pending = [];
+    this.pendingLength = 0;
   }
 }
 
@@ -242,7 +270,7 @@ export function serveSimulator(post: (msg: SimToUi) => void): (msg: UiToSim) => 
       case 'stop-at':
         return session.setStopAt(msg.step);
       case 'get-table':
-        return post({ type: 'table', file: session.sim.file, text: session.tableText });
+        return post({ type: 'table', file: session.sim.file, blob: session.tableBlob });
     }
   };
 }

@@ -5,7 +5,7 @@
 import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
 
 /**
  * OSK 3.7 quirk: the time step divides the housing heat flow by 10 (as for one pipe segment),
@@ -22,10 +22,7 @@ export class FilterT1 extends GasLineElement {
     minIntegStepSize: 0.001,
     timeStep: true,
     regulStep: false,
-    ports: {
-      inputPort: { type: 'PureGasPort', direction: 'in' },
-      outputPort: { type: 'PureGasPort', direction: 'out' },
-    },
+    ports: GAS_LINE_PORTS,
     variables: {
       innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
       length: { type: 'double', access: 'manipulatable', unit: 'm' },
@@ -34,11 +31,7 @@ export class FilterT1 extends GasLineElement {
       temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
       referencePressureLoss: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
       referenceMassFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
-      pin: { type: 'double', access: 'readable', unit: 'Pa' },
-      tin: { type: 'double', access: 'readable', unit: 'K' },
-      mfin: { type: 'double', access: 'readable', unit: 'kg/s' },
-      pout: { type: 'double', access: 'readable', unit: 'Pa' },
-      tout: { type: 'double', access: 'readable', unit: 'K' },
+      ...lineStateVariables('readable'),
       ...UP_BACKITER_VARIABLES,
     },
     summary: 'Helium filter with linear pressure loss',

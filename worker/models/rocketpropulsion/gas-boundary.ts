@@ -2,7 +2,7 @@
  * Backward-pass (boundary demand) handling shared by the helium-side models (digest §1.4): a
  * downstream model asks for a mass flow and marks pressure/temperature as "no demand".
  */
-import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, type VariableSpec } from '../../kernel/model.js';
+import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, type Access, type ModelDescriptor, type VariableSpec } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
 
@@ -26,6 +26,23 @@ export function rejectsBoundaryDemand(out: FluidPort, where: string, model: stri
 /** Passes a mass-flow demand upstream with "no demand" for pressure and temperature. */
 export function demandMassflow(inPort: FluidPort, fluid: string | null, massflow: number): void {
   inPort.setBoundary(fluid, NO_BOUNDARY, NO_BOUNDARY, massflow);
+}
+
+/** The two gas ports of a one-in, one-out line element. */
+export const GAS_LINE_PORTS: ModelDescriptor['ports'] = {
+  inputPort: { type: 'PureGasPort', direction: 'in' },
+  outputPort: { type: 'PureGasPort', direction: 'out' },
+};
+
+/** Inlet and outlet state copies; OSK annotates them differently per class. */
+export function lineStateVariables(access: Access): Record<string, VariableSpec> {
+  return {
+    pin: { type: 'double', access, unit: 'Pa' },
+    tin: { type: 'double', access, unit: 'K' },
+    mfin: { type: 'double', access, unit: 'kg/s' },
+    pout: { type: 'double', access, unit: 'Pa' },
+    tout: { type: 'double', access, unit: 'K' },
+  };
 }
 
 export const UP_BACKITER_VARIABLES: Readonly<Record<string, VariableSpec>> = {

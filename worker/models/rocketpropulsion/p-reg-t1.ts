@@ -7,7 +7,7 @@ import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
 import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
 
 /** The reference's value of π for the housing heat flow. */
 const PI_REG = 3.1415;
@@ -21,10 +21,7 @@ export class PRegT1 extends GasLineElement {
     minIntegStepSize: 0.001,
     timeStep: true,
     regulStep: false,
-    ports: {
-      inputPort: { type: 'PureGasPort', direction: 'in' },
-      outputPort: { type: 'PureGasPort', direction: 'out' },
-    },
+    ports: GAS_LINE_PORTS,
     variables: {
       innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
       length: { type: 'double', access: 'manipulatable', unit: 'm' },
@@ -32,11 +29,7 @@ export class PRegT1 extends GasLineElement {
       specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
       pcoeff: { type: 'double[]', access: 'manipulatable', unit: 'bar', length: 4 },
       temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
-      pin: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tin: { type: 'double', access: 'manipulatable', unit: 'K' },
-      mfin: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
-      pout: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tout: { type: 'double', access: 'manipulatable', unit: 'K' },
+      ...lineStateVariables('manipulatable'),
       ...UP_BACKITER_VARIABLES,
     },
     summary: 'Dome pressure regulator (outlet pressure polynomial in bar)',

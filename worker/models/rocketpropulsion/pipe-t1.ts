@@ -6,7 +6,7 @@
 import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
 
 const SEGMENTS = 10;
 /** OSK 3.7 quirk: the flow velocity and the time step use 3.1415, the iteration's heat flow Math.PI. */
@@ -38,10 +38,7 @@ export class PipeT1 extends GasLineElement {
     minIntegStepSize: 0.001,
     timeStep: true,
     regulStep: false,
-    ports: {
-      inputPort: { type: 'PureGasPort', direction: 'in' },
-      outputPort: { type: 'PureGasPort', direction: 'out' },
-    },
+    ports: GAS_LINE_PORTS,
     variables: {
       innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
       length: { type: 'double', access: 'manipulatable', unit: 'm' },
@@ -51,11 +48,7 @@ export class PipeT1 extends GasLineElement {
       temperatures: { type: 'double[]', access: 'manipulatable', unit: 'K', length: SEGMENTS },
       qHFlow: { type: 'double[]', access: 'manipulatable', unit: 'W', length: SEGMENTS },
       massPElem: { type: 'double', access: 'manipulatable', unit: 'kg' },
-      pin: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tin: { type: 'double', access: 'manipulatable', unit: 'K' },
-      mfin: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
-      pout: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tout: { type: 'double', access: 'manipulatable', unit: 'K' },
+      ...lineStateVariables('manipulatable'),
       ...UP_BACKITER_VARIABLES,
     },
     summary: 'Helium pipe with 10 thermal wall segments',

@@ -4,7 +4,7 @@
  */
 import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
-import { rejectsBoundaryDemand } from '../rocketpropulsion/gas-boundary.js';
+import { GAS_LINE_PORTS, rejectsBoundaryDemand } from '../rocketpropulsion/gas-boundary.js';
 
 export class TemperatureSensor extends Model {
   static readonly descriptor: ModelDescriptor = {
@@ -16,10 +16,7 @@ export class TemperatureSensor extends Model {
     timeStep: true,
     regulStep: false,
     summary: 'Passes gas through and measures its temperature.',
-    ports: {
-      inputPort: { type: 'PureGasPort', direction: 'in' },
-      outputPort: { type: 'PureGasPort', direction: 'out' },
-    },
+    ports: GAS_LINE_PORTS,
     variables: {
       temperature: { type: 'double', access: 'readable', unit: 'K' },
     },
