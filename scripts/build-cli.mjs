@@ -15,3 +15,16 @@ await build({
   external: ['bufferutil', 'utf-8-validate'],
   banner: { js: "import { createRequire as __oskCreateRequire } from 'node:module'; const require = __oskCreateRequire(import.meta.url);" },
 });
+
+// The UI benchmark drives vite and Chromium; those stay node_modules imports.
+await build({
+  entryPoints: { 'bench-ui': 'scripts/bench-ui.ts' },
+  outdir: 'dist',
+  outExtension: { '.js': '.mjs' },
+  bundle: true,
+  packages: 'external',
+  platform: 'node',
+  format: 'esm',
+  target: 'node20',
+  logLevel: 'warning',
+});
