@@ -11,6 +11,7 @@ import { SimLog, type LogMessage } from '../../worker/kernel/log.js';
 import { TimeHandler } from '../../worker/kernel/time-handler.js';
 import { TankT1 } from '../../worker/models/rocketpropulsion/tank-t1.js';
 import { R_HELIUM } from '../../worker/physics/helium.js';
+import { javaPowInt, javaPowSeries } from '../../worker/physics/java-pow.js';
 import { loadTrace, traceArray, traceFields, traceNumber, type TraceCase } from '../helpers/trace.js';
 
 const TANK = '17_Tank';
@@ -242,5 +243,19 @@ describe('TankT1 backIterStep', () => {
     expect(tank.mfBoundOx).toBe(1.5);
     expect(tank.inputPortOxidizerPressureGas.boundaryPressure).toBe(NO_BOUNDARY);
     expect(tank.inputPortOxidizerPressureGas.boundaryMassflow).toBe(tank.mfBoundOxPress);
+  });
+});
+
+describe('javaPowSeries', () => {
+  it('equals the sum of separately computed correctly rounded powers, bit for bit', () => {
+    let seed = 12345;
+    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+    for (let k = 0; k < 20000; k++) {
+      const x = (rand() - 0.2) * 3;
+      const c = Array.from({ length: 8 }, () => (rand() - 0.5) * 10 ** Math.floor(rand() * 6 - 3));
+      let expected = 0;
+      for (let i = 0; i < 8; i++) expected = expected + c[i]! * javaPowInt(x, i);
+      expect(javaPowSeries(c, x)).toBe(expected);
+    }
   });
 });

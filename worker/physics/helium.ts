@@ -31,6 +31,9 @@ const XI = 671741.8271;
 const ROKR = 69.45;
 const LR = 1.38;
 const GAMMA = 323.4165875;
+/** Constant subexpressions of HELIUM, computed once (the same doubles the formula yields). */
+const FQ0_BASE = 1.22 * Math.pow(LR, 0.15);
+const LAMBDA_EXCESS_DIVISOR = GAMMA * Math.pow(0.301, 5);
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
@@ -55,8 +58,7 @@ export function helium(pPa: number, tK: number, out?: HeliumProps): HeliumProps 
   const tred = tK / 5.19;
   let xi0 = 0.807 * Math.pow(tred, 0.618) - 0.357 * Math.exp(-0.449 * tred);
   xi0 = xi0 + 0.018;
-  let fq0 = 1.22 * Math.pow(LR, 0.15);
-  fq0 = fq0 * (1 + 0.00385 * Math.pow(Math.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
+  const fq0 = FQ0_BASE * (1 + 0.00385 * Math.pow(Math.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
@@ -77,7 +79,7 @@ export function helium(pPa: number, tK: number, out?: HeliumProps): HeliumProps 
 
   const lambda0 = eta0 * 2.5 * CV_HELIUM * 0.99;
   const rhoRed = r.rho / ROKR;
-  r.lambda = lambda0 + (0.121 * (Math.exp(0.15 * rhoRed) - 1)) / (GAMMA * Math.pow(0.301, 5));
+  r.lambda = lambda0 + (0.121 * (Math.exp(0.15 * rhoRed) - 1)) / LAMBDA_EXCESS_DIVISOR;
 
   r.nue = r.eta / r.rho;
   return r;

@@ -129,6 +129,30 @@ export function javaPowInt(x: number, n: number): number {
   return Number.isFinite(hi) ? hi : Math.pow(x, n);
 }
 
+/**
+ * Σ c[i]·x^i summed in index order, each power as javaPowInt gives it (Java code that writes
+ * `c[i] * Math.pow(x, i)`). The double-double power is carried from one index to the next,
+ * which yields the same roundings as computing every power afresh.
+ */
+export function javaPowSeries(c: readonly number[], x: number): number {
+  let s = 0;
+  let hi = x;
+  let lo = 0;
+  for (let i = 0; i < c.length; i++) {
+    if (i === 0) s = s + c[0]! * 1;
+    else if (i === 1) s = s + c[1]! * x;
+    else {
+      twoProd(hi, x);
+      const p = R[0];
+      const e = R[1] + lo * x;
+      hi = p + e;
+      lo = e - (hi - p);
+      s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
+    }
+  }
+  return s;
+}
+
 /** The correctly rounded x^y where that is cheap to guarantee; Math.pow at the edges. */
 export function javaPow(x: number, y: number): number {
   if (y === 2) return x * x;

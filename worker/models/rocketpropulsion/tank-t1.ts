@@ -21,7 +21,7 @@ import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { helium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
 import type { HeliumProps } from '../../physics/helium.js';
-import { javaPowInt } from '../../physics/java-pow.js';
+import { javaPowInt, javaPowSeries } from '../../physics/java-pow.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
 const R_OX_VAPOUR = 90.372;
@@ -71,11 +71,7 @@ function fuLiquidDensity(t: number): number {
 }
 
 /** Σ c[i]·x^i over the 8 coefficients, summed in OSK's order. */
-function powerSeries(c: readonly number[], x: number): number {
-  let s = 0;
-  for (let i = 0; i < N_COEFF; i++) s = s + c[i]! * javaPowInt(x, i);
-  return s;
-}
+const powerSeries = javaPowSeries;
 
 /** Nusselt law for the walls (sphere, free convection) and for the liquid–gas interface. */
 const NU_WALL_C = 0.098;
