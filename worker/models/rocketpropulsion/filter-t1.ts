@@ -3,9 +3,9 @@
  * with the housing, gas properties taken at mid-filter pressure.
  */
 import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
-import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { CP_HELIUM, helium } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
 /**
  * OSK 3.7 quirk: the time step divides the housing heat flow by 10 (as for one pipe segment),
@@ -24,10 +24,8 @@ export class FilterT1 extends GasLineElement {
     regulStep: false,
     ports: GAS_LINE_PORTS,
     variables: {
-      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
-      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      ...LINE_GEOMETRY_VARIABLES,
       specificMass: { type: 'double', access: 'manipulatable', unit: 'kg/m' },
-      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
       temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
       referencePressureLoss: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
       referenceMassFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
@@ -37,25 +35,14 @@ export class FilterT1 extends GasLineElement {
     summary: 'Helium filter with linear pressure loss',
   };
 
-  innerDiameter = 0;
-  length = 0;
   specificMass = 0;
-  specificHeatCapacity = 0;
   /** Housing temperature [K]. */
   temperature = 0;
   referencePressureLoss = 0;
   referenceMassFlow = 0;
-  pin = 0;
-  tin = 0;
-  mfin = 0;
-  pout = 0;
-  tout = 0;
   qHFlow = 0;
-  alfa = 0;
   /** Housing mass [kg]. */
   mass = 0;
-
-  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
 
   override init(): void {
     this.qHFlow = 0.0;

@@ -5,6 +5,7 @@
 import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, type Access, type ModelDescriptor, type VariableSpec } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
+import type { HeliumProps } from '../../physics/helium.js';
 
 /**
  * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
@@ -34,6 +35,13 @@ export const GAS_LINE_PORTS: ModelDescriptor['ports'] = {
   outputPort: { type: 'PureGasPort', direction: 'out' },
 };
 
+/** Geometry and wall heat capacity every gas line element has. */
+export const LINE_GEOMETRY_VARIABLES: Readonly<Record<string, VariableSpec>> = {
+  innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
+  length: { type: 'double', access: 'manipulatable', unit: 'm' },
+  specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
+};
+
 /** Inlet and outlet state copies; OSK annotates them differently per class. */
 export function lineStateVariables(access: Access): Record<string, VariableSpec> {
   return {
@@ -55,6 +63,18 @@ export const UP_BACKITER_VARIABLES: Readonly<Record<string, VariableSpec>> = {
 export abstract class GasLineElement extends Model {
   inputPort!: FluidPort;
   outputPort!: FluidPort;
+  innerDiameter = 0;
+  length = 0;
+  specificHeatCapacity = 0;
+  pin = 0;
+  tin = 0;
+  mfin = 0;
+  pout = 0;
+  tout = 0;
+  /** Wall-to-gas heat transfer coefficient of the last iteration [W/(m²·K)]. */
+  alfa = 0;
+  /** Helium properties of the last evaluation, reused to avoid allocation. */
+  protected readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
   pUpBackiter = 0;
   tUpBackiter = 0;
   mfUpBackiter = 0;

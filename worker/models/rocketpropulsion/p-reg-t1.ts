@@ -4,10 +4,10 @@
  * with the gas like one pipe segment.
  */
 import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
-import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { CP_HELIUM, helium } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
 import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
 /** The reference's value of π for the housing heat flow. */
 const PI_REG = 3.1415;
@@ -23,10 +23,8 @@ export class PRegT1 extends GasLineElement {
     regulStep: false,
     ports: GAS_LINE_PORTS,
     variables: {
-      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
-      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      ...LINE_GEOMETRY_VARIABLES,
       mass: { type: 'double', access: 'manipulatable', unit: 'kg' },
-      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
       pcoeff: { type: 'double[]', access: 'manipulatable', unit: 'bar', length: 4 },
       temperature: { type: 'double', access: 'manipulatable', unit: 'K' },
       ...lineStateVariables('manipulatable'),
@@ -35,25 +33,14 @@ export class PRegT1 extends GasLineElement {
     summary: 'Dome pressure regulator (outlet pressure polynomial in bar)',
   };
 
-  innerDiameter = 0;
-  length = 0;
   mass = 0;
-  specificHeatCapacity = 0;
   /** Outlet pressure polynomial in the inlet pressure, both in bar. */
   pcoeff: number[] = [0, 0, 0, 0];
   /** Housing temperature [K]. */
   temperature = 0;
-  pin = 0;
-  tin = 0;
-  mfin = 0;
-  pout = 0;
-  tout = 0;
   qHFlow = 0;
-  alfa = 0;
   /** Gas temperature after throttling, before the housing heat. */
   tstatin = 0;
-
-  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
 
   override init(): void {
     this.qHFlow = 0.0;

@@ -4,9 +4,9 @@
  * or warms the wall segments with the heat flows.
  */
 import { STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
-import { CP_HELIUM, helium, type HeliumProps } from '../../physics/helium.js';
+import { CP_HELIUM, helium } from '../../physics/helium.js';
 import { gasWallAlpha } from '../../physics/gas-heat-transfer.js';
-import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, lineStateVariables } from './gas-boundary.js';
+import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
 const SEGMENTS = 10;
 /** OSK 3.7 quirk: the flow velocity and the time step use 3.1415, the iteration's heat flow Math.PI. */
@@ -40,10 +40,8 @@ export class PipeT1 extends GasLineElement {
     regulStep: false,
     ports: GAS_LINE_PORTS,
     variables: {
-      innerDiameter: { type: 'double', access: 'manipulatable', unit: 'm' },
-      length: { type: 'double', access: 'manipulatable', unit: 'm' },
+      ...LINE_GEOMETRY_VARIABLES,
       specificMass: { type: 'double', access: 'manipulatable', unit: 'kg/m' },
-      specificHeatCapacity: { type: 'double', access: 'manipulatable', unit: 'J/(kg*K)' },
       surfaceRoughness: { type: 'double', access: 'manipulatable', unit: 'm' },
       temperatures: { type: 'double[]', access: 'manipulatable', unit: 'K', length: SEGMENTS },
       qHFlow: { type: 'double[]', access: 'manipulatable', unit: 'W', length: SEGMENTS },
@@ -54,25 +52,13 @@ export class PipeT1 extends GasLineElement {
     summary: 'Helium pipe with 10 thermal wall segments',
   };
 
-  innerDiameter = 0;
-  length = 0;
   specificMass = 0;
-  specificHeatCapacity = 0;
   surfaceRoughness = 0;
   temperatures: number[] = new Array<number>(SEGMENTS).fill(0);
   qHFlow: number[] = new Array<number>(SEGMENTS).fill(0);
   massPElem = 0;
-  pin = 0;
-  tin = 0;
-  mfin = 0;
-  pout = 0;
-  tout = 0;
-  /** Wall-to-gas heat transfer coefficient of the last iteration [W/(m²·K)]. */
-  alfa = 0;
   /** Marching gas temperature; left at the outlet value by the iteration. */
   tstatin = 0;
-
-  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
 
   override init(): void {
     this.massPElem = (this.specificMass * this.length) / SEGMENTS;
