@@ -4,7 +4,7 @@
  */
 import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import type { AnalogPort, FluidPort } from '../../kernel/ports.js';
-import { demandMassflow, rejectsBoundaryDemand } from './gas-boundary.js';
+import { demandMassflow, rejectsBoundaryDemand, lineStateVariables } from './gas-boundary.js';
 
 // OSK 3.7 quirk: the pressure drop divides by a hard-coded 5.0 [kg/s], not by referenceMassFlow.
 export const PRESSURE_LOSS_REFERENCE_FLOW = 5.0;
@@ -33,11 +33,7 @@ export class FluidFlowValve extends Model {
       referencePressureLoss: { type: 'double', access: 'manipulatable', unit: 'Pa', xmlUnit: 'bar' },
       referenceMassFlow: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
       fluid: { type: 'String', access: 'readable' },
-      pin: { type: 'double', access: 'readable', unit: 'Pa' },
-      tin: { type: 'double', access: 'readable', unit: 'K' },
-      mfin: { type: 'double', access: 'readable', unit: 'kg/s' },
-      pout: { type: 'double', access: 'readable', unit: 'Pa' },
-      tout: { type: 'double', access: 'readable', unit: 'K' },
+      ...lineStateVariables('readable'),
       mfout: { type: 'double', access: 'readable', unit: 'kg/s' },
       localtime: { type: 'double', access: 'readable' },
       controlValue: { type: 'double', access: 'readable' },

@@ -4,7 +4,7 @@
  */
 import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
-import { UP_BACKITER_VARIABLES, rejectsBoundaryDemand } from './gas-boundary.js';
+import { UP_BACKITER_VARIABLES, rejectsBoundaryDemand, lineStateVariables } from './gas-boundary.js';
 
 export class SplitT1 extends Model {
   static readonly descriptor: ModelDescriptor = {
@@ -21,11 +21,7 @@ export class SplitT1 extends Model {
       outputPortRight: { type: 'PureGasPort', direction: 'out' },
     },
     variables: {
-      pin: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tin: { type: 'double', access: 'manipulatable', unit: 'K' },
-      mfin: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
-      pout: { type: 'double', access: 'manipulatable', unit: 'Pa' },
-      tout: { type: 'double', access: 'manipulatable', unit: 'K' },
+      ...lineStateVariables('manipulatable'),
       mfoutLeft: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
       mfoutRight: { type: 'double', access: 'manipulatable', unit: 'kg/s' },
       ...UP_BACKITER_VARIABLES,
