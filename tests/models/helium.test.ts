@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { SimLog } from '../../worker/kernel/log.js';
-import { compressibilityFactor, helium } from '../../worker/physics/helium.js';
+import { compressibilityFactor, helium, heliumState } from '../../worker/physics/helium.js';
 import { JKC_INDEX_WARNING, jkcParam, jouleKelvinCoefficient } from '../../worker/physics/helium-jkc.js';
 import { NUSSELT_EXPONENT, gasWallAlpha } from '../../worker/physics/gas-heat-transfer.js';
 import { loadTrace, traceNumber } from '../helpers/trace.js';
@@ -36,10 +36,15 @@ describe('helium properties (Helium.HELIUM)', () => {
     expect(helium(1e5, 350).eta).toBeGreaterThan(he.eta);
   });
 
-  it('reuses the out object', () => {
-    const out = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+  it('reuses the out object, and its result while the state repeats', () => {
+    const out = heliumState();
     expect(helium(60e5, 290, out)).toBe(out);
-    expect(out).toEqual(helium(60e5, 290));
+    const fresh = helium(60e5, 290);
+    expect(out.eta).toBe(fresh.eta);
+    expect(out.lambda).toBe(fresh.lambda);
+    out.eta = -1;
+    expect(helium(60e5, 290, out).eta).toBe(-1);
+    expect(helium(60e5, 291, out).eta).toBe(helium(60e5, 291).eta);
   });
 });
 

@@ -20,6 +20,16 @@ export interface HeliumProps {
   lambda: number;
 }
 
+/** A reusable result that remembers its inputs: models often ask again for the same state. */
+export interface HeliumState extends HeliumProps {
+  pPa: number;
+  tK: number;
+}
+
+export function heliumState(): HeliumState {
+  return { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0, pPa: NaN, tK: NaN };
+}
+
 /** Specific gas constant of helium used throughout OSK [J/(kg·K)]. */
 export const R_HELIUM = 2077;
 /** Isochoric heat capacity of helium in Helium.java and the bottle [J/(kg·K)]. */
@@ -49,8 +59,12 @@ function signOf(x: number): number {
   return x >= 0 ? 1 : -1;
 }
 
-export function helium(pPa: number, tK: number, out?: HeliumProps): HeliumProps {
-  const r = out ?? { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+/** Helium properties at (p, T); with `out`, the result is written there (and reused if p, T repeat). */
+export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps {
+  if (out && out.pPa === pPa && out.tK === tK) return out;
+  const r = out ?? heliumState();
+  r.pPa = pPa;
+  r.tK = tK;
   const pBar = pPa / 1e5;
 
   // Zero-pressure viscosity.

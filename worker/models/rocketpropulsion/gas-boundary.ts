@@ -5,7 +5,7 @@
 import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, type Access, type ModelDescriptor, type VariableSpec } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
-import type { HeliumProps } from '../../physics/helium.js';
+import { heliumState } from '../../physics/helium.js';
 
 /**
  * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
@@ -74,7 +74,7 @@ export abstract class GasLineElement extends Model {
   /** Wall-to-gas heat transfer coefficient of the last iteration [W/(m²·K)]. */
   alfa = 0;
   /** Helium properties of the last evaluation, reused to avoid allocation. */
-  protected readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+  protected readonly gas = heliumState();
   pUpBackiter = 0;
   tUpBackiter = 0;
   mfUpBackiter = 0;

@@ -5,7 +5,7 @@
  */
 import { Model, STEP_ERROR, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
-import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, type HeliumProps } from '../../physics/helium.js';
+import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, heliumState } from '../../physics/helium.js';
 import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
 import { rejectsBoundaryDemand } from './gas-boundary.js';
 
@@ -74,7 +74,7 @@ export class HPBottleT1 extends Model {
   qHFlow = 0;
   pinit = 0;
 
-  private readonly gas: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+  private readonly gas = heliumState();
 
   override init(): void {
     // OSK 3.7 quirk: repeated init() multiplies the pressure by 1e5 again.

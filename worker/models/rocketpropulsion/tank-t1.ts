@@ -19,8 +19,7 @@ import { Model, NO_BOUNDARY, STEP_ERROR, STEP_OK, STEP_AGAIN } from '../../kerne
 import type { ModelDescriptor, VariableSpec } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
-import { helium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
-import type { HeliumProps } from '../../physics/helium.js';
+import { helium, heliumState, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
 import { javaPowInt, javaPowSeries } from '../../physics/java-pow.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
@@ -345,8 +344,8 @@ export class TankT1 extends Model {
 
   private readonly integrator = new DEqSys(N_STATES, this.ctx.log, this.name);
   private readonly derivatives = (x: number, y: ArrayLike<number>, f: Float64Array): void => this.deqDeriv(x, y, f);
-  private readonly heOx: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
-  private readonly heFu: HeliumProps = { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0 };
+  private readonly heOx = heliumState();
+  private readonly heFu = heliumState();
 
   override init(): void {
     const y = this.YK;
