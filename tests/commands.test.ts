@@ -55,6 +55,8 @@ describe('dispatch', () => {
     [`seta ${B} temperatures 1`, '[SETA] Error: 3 parameters found, but 4 expected!'],
     [`call ${B}`, '[CALL] Error: 1 parameters found, but 2 expected!'],
     ['help get set', '[HELP] Error: 2 parameters found, but 0 or 1 expected!'],
+    [`subscribe ${B}`, '[SUBSCRIBE] Error: 1 parameters found, but 2 expected!'],
+    [`subscribe ${B} mass x`, '[SUBSCRIBE] Error: 3 parameters found, but 2 expected!'],
   ])('wrong argument count: %s', (line, reply) => {
     const { engine, sim } = setup();
     expect(engine.execute(line)).toEqual({ text: reply, ok: false });
@@ -224,6 +226,39 @@ describe('call', () => {
   });
 });
 
+describe('subscribe (osk-web)', () => {
+  it('adds a variable to every later frame, once', () => {
+    const { engine, sim } = setup();
+    const width = sim.telemetryColumns.length;
+    expect(engine.execute(`subscribe ${B} steps`)).toEqual({ text: `[SUBSCRIBE] Command successful ("subscribe"): ${B}.steps is sent with every step.`, ok: true });
+    expect(engine.execute(`SUBSCRIBE ${B}.outputPort pressure`).text).toBe(`[SUBSCRIBE] Command successful ("SUBSCRIBE"): ${B}.outputPort.pressure is sent with every step.`);
+    // Again, and a logged column: no new column.
+    expect(engine.execute(`subscribe ${B} steps`).ok).toBe(true);
+    expect(engine.execute(`subscribe ${B} mass`).ok).toBe(true);
+    expect(sim.telemetryColumns.slice(width)).toEqual([
+      { header: '00_HPBOTTLE-STEPS', model: B, variable: 'steps' },
+      { header: '00_HPBOTTLE.OUTPUTPORT-PRESSURE', model: `${B}.outputPort`, variable: 'pressure' },
+    ]);
+    sim.bottle.steps = 42;
+    sim.port.pressure = 3.5e5;
+    engine.execute('run');
+    expect([...sim.frames.at(-1)!.values.slice(width)]).toEqual([42, 3.5e5]);
+  });
+
+  it.each([
+    ['subscribe 99_None mass', '[SUBSCRIBE] Error: The instance "99_None" is unknown!'],
+    [`subscribe ${B} volume`, `[SUBSCRIBE] Error: The field "volume" does not exist in class "${BOTTLE_CLASS}"!`],
+    [`subscribe ${B} outputPort`, `[SUBSCRIBE] Error: The field "outputPort" of class "${BOTTLE_CLASS}" is a port; address it as the instance "${B}.outputPort"!`],
+    [`subscribe ${B} fluid`, `[SUBSCRIBE] Error: The field "fluid" of class "${BOTTLE_CLASS}" is not numeric (String) and cannot be subscribed to!`],
+    [`subscribe ${B} temperatures`, `[SUBSCRIBE] Error: The field "temperatures" of class "${BOTTLE_CLASS}" is an array; only scalar fields can be subscribed to!`],
+  ])('%s', (line, reply) => {
+    const { engine, sim } = setup();
+    const columns = sim.telemetryColumns;
+    expect(engine.execute(line)).toEqual({ text: reply, ok: false });
+    expect(sim.telemetryColumns).toBe(columns);
+  });
+});
+
 describe('the run state machine', () => {
   type Row = [string, string, boolean];
   const replies: Record<string, Record<string, Row>> = {
@@ -330,9 +365,10 @@ describe('help', () => {
     const reply = setup().text('help');
     const lines = reply.split('\n');
     expect(lines.slice(0, 3)).toEqual(['[HELP] Command successful: "help".', '', 'List of available simulator commands:']);
-    const names = ['CALL', 'DISCONNECT', 'GET', 'GETA', 'HELP', 'PAUSE', 'RESUME', 'RUN', 'SET', 'SETA', 'SHUTDOWN', 'STOP'];
-    expect(lines.slice(3, 15)).toEqual(names.map((n) => ` ${n}: ${COMMAND_HELP[n]!.summary}`));
-    expect(lines.slice(15)).toEqual([
+    const names = ['CALL', 'DISCONNECT', 'GET', 'GETA', 'HELP', 'PAUSE', 'RESUME', 'RUN', 'SET', 'SETA', 'SHUTDOWN', 'STOP', 'SUBSCRIBE'];
+    expect(lines.slice(3, 16)).toEqual(names.map((n) => ` ${n}: ${COMMAND_HELP[n]!.summary}`));
+    expect(lines[15]).toBe(' SUBSCRIBE: Sends a variable with every telemetry step (osk-web; not in Java OSK).');
+    expect(lines.slice(16)).toEqual([
       '',
       'Type "help <command name>" for detailed information about the command.',
       'Type "help help" for more information.',
@@ -419,7 +455,7 @@ describe('every reply', () => {
       'help', 'help get', `help ${B}`, 'help models', 'help components', 'help manipulatables', 'help readables',
       'help callables', 'help version', 'help x', `get ${B} temperatures`, `geta ${B} temperatures 3`,
       `set ${B} mass 3`, `seta ${B} temperatures 3 3`, `call ${B} init`, `call ${B} timeStep`, 'run', 'stop',
-      'resume', 'pause', 'x', '', 'disconnect', 'shutdown',
+      'resume', 'pause', 'x', '', `subscribe ${B} mass`, `subscribe ${B} fluid`, 'help subscribe', 'disconnect', 'shutdown',
     ];
     for (const line of lines) {
       const { text } = engine.execute(line);
@@ -458,5 +494,8 @@ describe('on the reference rocket stage', () => {
     expect(pipe[1]).toBe('Instance "02_Pipe" of class org.opensimkit.models.rocketpropulsion.PipeT1:');
     expect(pipe).toContain('temperatures ([D)');
     expect(pipe.at(-1)).toBe('void init ()');
+    expect(reply('subscribe 22_Structure wQuat')).toBe('[SUBSCRIBE] Command successful ("subscribe"): 22_Structure.wQuat is sent with every step.');
+    expect(reply('subscribe timeHandler integrationSteps')).toMatch(/^\[SUBSCRIBE\] Command successful/);
+    expect(reply('help subscribe')).toContain('osk-web extension; Java OSK 3.7 has no such command');
   });
 });

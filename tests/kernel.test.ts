@@ -1,5 +1,5 @@
 import { beforeEach, describe, expect, it } from 'vitest';
-import { calls } from './helpers/test-models.js';
+import { calls, type Recorder } from './helpers/test-models.js';
 import { loadSimulation, type Simulation } from '../worker/kernel/simulation.js';
 import { OskRunError } from '../worker/kernel/errors.js';
 import { SimLog, type LogMessage } from '../worker/kernel/log.js';
@@ -201,5 +201,100 @@ describe('non-finite states', () => {
 
   it('rejects a model whose needed port is left unconnected', () => {
     expect(() => load(system(models, ''))).toThrow(/test\.xml:\d+: model "D": port "out" \(AnalogPort\) is not connected/);
+  });
+});
+
+describe('telemetry subscriptions', () => {
+  const models = `<model name="D" class="test.Diverger"><variable name="nanAtStep">5</variable></model><model name="S" class="test.Sink"/><model name="P" class="test.Provider"/><model name="B" class="test.Recorder"/>`;
+  const conn = `<connections><connection name="c" class="org.opensimkit.ports.AnalogPort"><from model="D" port="out"/><to model="S" port="in"/></connection></connections>`;
+  const xml = system(models, conn, '<entry model="D" variable="x" format="%6.6f"/>');
+  /** Copies of every frame's values (the frame's buffer is reused). */
+  const record = (sim: Simulation) => {
+    const frames: number[][] = [];
+    sim.onFrame((f) => frames.push([f.step, ...f.values]));
+    return frames;
+  };
+
+  it('frames carry the subscribed values after the logged ones, from the next frame on', () => {
+    const { sim } = load(xml);
+    const layouts: string[][] = [];
+    sim.onLayout((c) => layouts.push(c.map((x) => x.header)));
+    const frames = record(sim);
+    expect(sim.telemetryColumns).toEqual(sim.columns);
+    expect(sim.subscribe('P', 'count')).toEqual({ header: 'P-COUNT', model: 'P', variable: 'count' });
+    expect(sim.subscribe('D.out', 'analogValue')).toEqual({ header: 'D.OUT-ANALOGVALUE', model: 'D.out', variable: 'analogValue' });
+    (sim.instances.get('B')!.target as Recorder).failIteration = true;
+    sim.subscribe('B', 'failIteration');
+    sim.start();
+    sim.step();
+    sim.step();
+    // Mid-run: the frame buffers grow, the next frame has the extra value.
+    expect(sim.subscribe('timeHandler', 'integrationSteps')).toEqual({ header: 'TIMEHANDLER-INTEGRATIONSTEPS', model: 'timeHandler', variable: 'integrationSteps' });
+    sim.step();
+    sim.step();
+    expect(layouts).toEqual([
+      ['Mission Time', 'D-X', 'P-COUNT'],
+      ['Mission Time', 'D-X', 'P-COUNT', 'D.OUT-ANALOGVALUE'],
+      ['Mission Time', 'D-X', 'P-COUNT', 'D.OUT-ANALOGVALUE', 'B-FAILITERATION'],
+      ['Mission Time', 'D-X', 'P-COUNT', 'D.OUT-ANALOGVALUE', 'B-FAILITERATION', 'TIMEHANDLER-INTEGRATIONSTEPS'],
+    ]);
+    const t = (s: number) => Date.UTC(2010, 2, 1, 22, 55, 2 * s);
+    // [step, mission time, D.x, P.count, D.out.analogValue, B.failIteration (1 = true), integrationSteps]
+    expect(frames).toEqual([
+      [0, 0, 0, 0, 0, 1],
+      [1, t(1), 1.5, 1, 1.5, 1],
+      [2, t(2), 3, 2, 3, 1],
+      [3, t(3), 4.5, 3, 4.5, 1, 3],
+      [4, t(4), 6, 4, 6, 1, 4],
+    ]);
+  });
+
+  it('a second subscription to a column returns it and changes nothing', () => {
+    const { sim } = load(xml);
+    const first = sim.subscribe('P', 'count');
+    const columns = sim.telemetryColumns;
+    let changes = 0;
+    sim.onLayout(() => changes++);
+    expect(sim.subscribe('P', 'count')).toBe(first);
+    expect(sim.subscribe('D', 'x')).toBe(sim.columns[1]);
+    expect(sim.telemetryColumns).toBe(columns);
+    expect(changes).toBe(0);
+  });
+
+  it.each([
+    ['Q', 'count', 'The instance "Q" is unknown!'],
+    ['P', 'counts', 'The field "counts" does not exist in class "test.Provider"!'],
+    ['P', 'toString', 'The field "toString" does not exist in class "test.Provider"!'],
+    ['P', 'vec', 'The field "vec" of class "test.Provider" is an array; only scalar fields can be subscribed to!'],
+    ['P', 'description', 'The field "description" of class "test.Provider" is not numeric (String) and cannot be subscribed to!'],
+  ])('refuses %s.%s', (instance, variable, message) => {
+    const { sim } = load(xml);
+    let changes = 0;
+    sim.onLayout(() => changes++);
+    expect(() => sim.subscribe(instance, variable)).toThrow(new Error(message));
+    expect(sim.telemetryColumns).toEqual(sim.columns);
+    expect(changes).toBe(0);
+  });
+
+  it('leaves the result table as it is, also its end row after a state turns non-finite', () => {
+    const run = (subscribe: boolean) => {
+      const { sim, table } = load(xml);
+      const frames = record(sim);
+      if (subscribe) sim.subscribe('P', 'count');
+      sim.start();
+      for (let i = 0; i < 2; i++) sim.step();
+      if (subscribe) sim.subscribe('D.out', 'analogValue');
+      expect(() => {
+        for (let i = 0; i < 10; i++) sim.step();
+      }).toThrow(/variable x became NaN in step 5/);
+      return { table: table(), frames };
+    };
+    const plain = run(false);
+    const subscribed = run(true);
+    expect(subscribed.table).toBe(plain.table);
+    expect(plain.table.split('\n').slice(12, 14)).toEqual(['2010-03-01T22:55:08.000\t6.000000', '2010-03-01T22:55:08.000\t6.000000']);
+    // Frames of steps 0–4 (step 5 failed): the logged prefix is the same in both runs.
+    expect(subscribed.frames.map((f) => f.slice(0, 3))).toEqual(plain.frames);
+    expect(subscribed.frames.map((f) => f.length)).toEqual([4, 4, 4, 5, 5]);
   });
 });

@@ -7,6 +7,7 @@ import { MAX_PAYLOAD, startServer, type ServeOptions, type SimServer } from '../
 import { PACKET_TYPE_TM } from '../worker/telemetry/packet.js';
 import { APID_LAYOUT, APID_ROW } from '../worker/telemetry/frames.js';
 import { FakeSim } from './helpers/fake-sim.js';
+import { loadSimulation } from '../worker/kernel/simulation.js';
 import { FIXTURES, MJD_PIN, ROOT, tempDir } from './helpers/cli.js';
 import { SimClient } from './helpers/ws-client.js';
 
@@ -97,6 +98,61 @@ describe('startServer', () => {
     server = await startServer(sim, { host: '127.0.0.1', port: 0, pacing: 'fast', log: (l) => logs.push(l), ...extra });
     return { sim, url: `ws://127.0.0.1:${server.port}/` };
   };
+
+  it('a subscription sends every client a new layout, then rows with the extra column', async () => {
+    const sim = loadSimulation(readFileSync(join(FIXTURES, 'engine-on/input.xml'), 'utf8'), 'input.xml', { sets: [MJD_PIN] });
+    server = await startServer(sim, { host: '127.0.0.1', port: 0, pacing: 'fast', log: (l) => logs.push(l) });
+    const url = `ws://127.0.0.1:${server.port}/`;
+    const a = new SimClient(url);
+    const b = new SimClient(url);
+    await Promise.all([a.opened, b.opened]);
+    await b.until(() => b.events.length > 0);
+    const logged = sim.columns.length;
+    const layouts = (c: SimClient) => c.events.flatMap((e) => (e.kind === 'layout' ? [e] : []));
+
+    // Before the run: the layout comes before the reply.
+    expect((await a.command('subscribe 22_Structure wQuat')).reply).toBe('[SUBSCRIBE] Command successful ("subscribe"): 22_Structure.wQuat is sent with every step.');
+    expect(layouts(a).map((l) => l.columns.length)).toEqual([logged, logged + 1]);
+    expect(layouts(a)[1]!.columns[logged]).toEqual({ header: '22_STRUCTURE-WQUAT', model: '22_Structure', variable: 'wQuat' });
+    expect((await a.command('subscribe 22_Structure wQuat')).reply).toMatch(/^\[SUBSCRIBE\] Command successful/);
+    expect((await a.command('subscribe 22_Structure fluid')).reply).toBe('[SUBSCRIBE] Error: The field "fluid" does not exist in class "org.opensimkit.models.structure.ScStructure"!');
+    expect(layouts(a)).toHaveLength(2);
+
+    await a.command('run');
+    await a.until(() => a.frames.length > 20);
+    // While running: from another client, with a unit.
+    expect((await b.command('subscribe 00_HPBottle.outputPort pressure')).reply).toMatch(/^\[SUBSCRIBE\] Command successful/);
+    await a.until(() => layouts(a).length === 3);
+    await a.until(() => a.events.at(-1)!.kind === 'frame');
+    await a.command('stop');
+    await a.until(() => a.frames.at(-1)?.step === sim.steps);
+
+    for (const c of [a, b]) {
+      const versions = layouts(c).map((l) => l.version);
+      expect(new Set(versions).size).toBe(versions.length);
+      expect(layouts(c).at(-1)!.columns.slice(logged)).toEqual([
+        { header: '22_STRUCTURE-WQUAT', model: '22_Structure', variable: 'wQuat' },
+        { header: '00_HPBOTTLE.OUTPUTPORT-PRESSURE', model: '00_HPBottle.outputPort', variable: 'pressure', unit: 'Pa' },
+      ]);
+      // Every row is as wide as the layout sent before it, and carries that layout's version.
+      let layout = layouts(c)[0]!;
+      for (const e of c.events) {
+        if (e.kind === 'layout') layout = e;
+        else {
+          expect(e.version).toBe(layout.version);
+          expect(e.frame.values.length).toBe(layout.columns.length);
+        }
+      }
+      expect(c.frames.filter((f) => f.values.length === logged + 2).length).toBeGreaterThan(0);
+    }
+    const last = a.frames.at(-1)!;
+    const get = async (line: string) => Number(/== "(.*)"\.$/.exec((await a.command(line)).reply)![1]);
+    expect(last.values[logged]).toBe(await get('get 22_Structure wQuat'));
+    expect(last.values[logged + 1]).toBe(await get('get 00_HPBottle.outputPort pressure'));
+    expect(last.values[1]).toBe(await get('get 00_HPBottle ptotal'));
+    expect(Math.abs(last.values[logged]!)).toBeLessThanOrEqual(1);
+    expect(last.values[logged + 1]).toBeGreaterThan(1e5);
+  });
 
   it('checks the Origin of browser clients', async () => {
     const { url } = await start({ allowedOrigins: ['https://osk.example.org/'] });

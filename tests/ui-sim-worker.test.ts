@@ -33,24 +33,36 @@ describe('simulator worker loop', () => {
     handle({ type: 'subscribe', instance: '22_Structure', variable: 'wQuat' });
     handle({ type: 'subscribe', instance: '22_Structure', variable: 'nonsense' });
     await until((m) => m.type === 'subscribed');
-    expect(((await until((m) => m.type === 'subscribe-error')) as { message: string }).message).toContain('nonsense');
+    expect(((await until((m) => m.type === 'subscribe-error')) as { message: string }).message).toBe('The field "nonsense" does not exist in class "org.opensimkit.models.structure.ScStructure"!');
+    // A console subscription reaches the UI as well; a logged column is confirmed as it is.
+    handle({ type: 'command', line: 'subscribe 22_Structure xQuat', id: 6 });
+    handle({ type: 'subscribe', instance: '20_Engine', variable: 'thrust' });
+    const subscribed = got.filter((m): m is Extract<SimToUi, { type: 'subscribed' }> => m.type === 'subscribed');
+    expect(subscribed.map((m) => [m.instance, m.variable, m.column.header])).toEqual([
+      ['22_Structure', 'wQuat', '22_STRUCTURE-WQUAT'],
+      ['22_Structure', 'xQuat', '22_STRUCTURE-XQUAT'],
+      ['20_Engine', 'thrust', '20_ENGINE-THRUST'],
+    ]);
 
     handle({ type: 'set-pacing', pacing: 'fast' });
     handle({ type: 'stop-at', step: 40 });
     handle({ type: 'command', line: 'run', id: 7 });
-    expect(await until((m) => m.type === 'reply')).toEqual({ type: 'reply', id: 7, text: '[RUN] Command successful: "run".', ok: true });
+    expect(await until((m) => m.type === 'reply' && m.id === 7)).toEqual({ type: 'reply', id: 7, text: '[RUN] Command successful: "run".', ok: true });
     await until((m) => m.type === 'status' && m.status.state === 'PAUSED');
     const batches = got.filter((m): m is Extract<SimToUi, { type: 'telemetry' }> => m.type === 'telemetry');
-    // Steps 0…40, each once, in order, fewer messages than steps, every row one wider (wQuat).
+    // Steps 0…40, each once, in order, fewer messages than steps, every row two wider (the quaternion parts).
     expect(batches.flatMap((b) => [...b.steps])).toEqual(Array.from({ length: 41 }, (_, i) => i));
     expect(batches.length).toBeLessThan(41);
     for (const b of batches) {
-      expect(b.width).toBe(width + 1);
+      expect(b.width).toBe(width + 2);
       expect(b.values.length).toBe(b.rows * b.width);
     }
     const last = batches[batches.length - 1]!;
     const w = last.values[(last.rows - 1) * last.width + width]!;
     expect(Number.isFinite(w) && Math.abs(w) <= 1).toBe(true);
+    handle({ type: 'command', line: 'get 22_Structure xQuat', id: 10 });
+    const x = (await until((m) => m.type === 'reply' && m.id === 10)) as { text: string };
+    expect(last.values[last.rows * last.width - 1]).toBe(Number(/== "(.*)"\.$/.exec(x.text)![1]));
 
     handle({ type: 'load', xml: xml.slice(0, 5000), file: 'broken.xml' });
     expect(((await until((m) => m.type === 'load-error')) as { message: string }).message).toMatch(/^broken\.xml:\d+: /);

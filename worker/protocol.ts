@@ -60,7 +60,11 @@ export type SimToUi =
   | { readonly type: 'reply'; readonly id: number; readonly text: string; readonly ok: boolean }
   | { readonly type: 'log'; readonly level: LogLevel; readonly text: string; readonly source?: string }
   | { readonly type: 'status'; readonly status: RunnerStatus }
-  /** A subscription took effect: its column follows the earlier ones in every later row. */
+  /**
+   * A column was added (by this UI's subscribe, a `subscribe` command or another client of a
+   * remote simulator): it follows the earlier ones in every later row. Also sent, with the
+   * existing column, for a subscription to a variable that already is a column.
+   */
   | { readonly type: 'subscribed'; readonly instance: string; readonly variable: string; readonly column: ColumnInfo }
   | { readonly type: 'subscribe-error'; readonly instance: string; readonly variable: string; readonly message: string }
   | {

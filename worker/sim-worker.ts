@@ -7,28 +7,22 @@
 import { loadSimulation } from './kernel/simulation.js';
 import { OskInputError } from './kernel/errors.js';
 import { SimLog, type LogMessage } from './kernel/log.js';
-import type { SimulationApi, TelemetryFrame } from './kernel/simulation-types.js';
+import type { SimulationApi, TableColumnInfo, TelemetryFrame } from './kernel/simulation-types.js';
+import { NUMERIC_TYPES } from './kernel/telemetry-layout.js';
 import { SimRunner } from './control/runner.js';
 import { CommandEngine } from './control/commands.js';
-import { transferables, type ColumnInfo, type InstanceInfo, type SimToUi, type UiToSim } from './protocol.js';
+import { transferables, type InstanceInfo, type SimToUi, type UiToSim } from './protocol.js';
 
 const BATCH_MS = 16;
 /** Copies of one message passed on before further copies are only counted. */
 const REPEATS_SHOWN = 3;
 const REPEAT_REPORT_MS = 1000;
-const NUMERIC = new Set(['double', 'int', 'long', 'boolean']);
-
-interface Subscription {
-  readonly instance: string;
-  readonly variable: string;
-}
 
 /** One loaded input and everything that belongs to it. */
 class Session {
   readonly runner: SimRunner;
   readonly engine: CommandEngine;
   private readonly table = new TableText();
-  private readonly subs: Subscription[] = [];
   private stopAt: number | undefined;
   private batch = new Batch();
   private timer: ReturnType<typeof setTimeout> | undefined;
@@ -41,6 +35,14 @@ class Session {
     this.engine = new CommandEngine(sim, this.runner);
     sim.onTable((chunk) => this.table.add(chunk));
     sim.onFrame((f) => this.frame(f));
+    // A subscription (the UI's, or a `subscribe` typed in the console) widens the rows: the
+    // rows of the old width go first, then the UI learns of the new columns.
+    let known = sim.telemetryColumns.length;
+    sim.onLayout((columns) => {
+      this.flush();
+      for (const column of columns.slice(known)) this.announce(column);
+      known = columns.length;
+    });
     this.runner.onStatus((status) => {
       this.flush();
       this.post({ type: 'status', status });
@@ -51,16 +53,15 @@ class Session {
     return this.table.blob();
   }
 
-  subscribe(instance: string, variable: string): ColumnInfo {
-    const inst = this.sim.instances.get(instance);
-    if (!inst) throw new Error(`The instance "${instance}" is unknown!`);
-    const spec = inst.variables[variable];
-    if (!spec || !NUMERIC.has(spec.type)) throw new Error(`"${instance}.${variable}" is not a numeric variable`);
-    // The batch's row width changes: send the rows of the old width first.
-    this.flush();
-    this.subs.push({ instance, variable });
-    const header = `${instance}-${variable}`.toUpperCase();
-    return spec.unit === undefined ? { header, model: instance, variable } : { header, model: instance, variable, unit: spec.unit };
+  /** A new column is announced by the layout listener; an existing one is confirmed here. */
+  subscribe(instance: string, variable: string): void {
+    const before = this.sim.telemetryColumns.length;
+    const column = this.sim.subscribe(instance, variable);
+    if (this.sim.telemetryColumns.length === before) this.announce(column);
+  }
+
+  private announce(column: TableColumnInfo): void {
+    this.post({ type: 'subscribed', instance: column.model, variable: column.variable, column });
   }
 
   setStopAt(step: number): void {
@@ -75,9 +76,7 @@ class Session {
   }
 
   private frame(f: TelemetryFrame): void {
-    const row = this.batch.row(f.values.length + this.subs.length, f.step, f.timeMs);
-    row.set(f.values);
-    this.subs.forEach((s, i) => (row[f.values.length + i] = toNumber(this.sim.read(s.instance, s.variable))));
+    this.batch.row(f.values.length, f.step, f.timeMs).set(f.values);
     this.timer ??= setTimeout(() => this.flush(), BATCH_MS);
     if (this.stopAt !== undefined && f.step >= this.stopAt) {
       this.stopAt = undefined;
@@ -199,16 +198,12 @@ function grow(a: Float64Array, n: number): Float64Array<ArrayBuffer> {
   return b;
 }
 
-function toNumber(v: unknown): number {
-  return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
-}
-
 function instancesOf(sim: SimulationApi): InstanceInfo[] {
   return sim.instances.names().flatMap((name) => {
     const inst = sim.instances.get(name);
     if (!inst) return [];
     const variables = Object.entries(inst.variables)
-      .filter(([, spec]) => NUMERIC.has(spec.type))
+      .filter(([, spec]) => NUMERIC_TYPES.has(spec.type))
       .map(([v, spec]) => (spec.unit === undefined ? { name: v } : { name: v, unit: spec.unit }));
     return [{ name, className: inst.className, variables }];
   });
@@ -242,7 +237,7 @@ export function serveSimulator(post: (msg: SimToUi) => void): (msg: UiToSim) => 
       if (session === s) post(msg);
     });
     session = s;
-    post({ type: 'loaded', file, columns: sim.columns, instances: instancesOf(sim), intervalMs: sim.time.interval });
+    post({ type: 'loaded', file, columns: sim.telemetryColumns, instances: instancesOf(sim), intervalMs: sim.time.interval });
     post({ type: 'status', status: s.runner.status });
   };
 
@@ -262,7 +257,7 @@ export function serveSimulator(post: (msg: SimToUi) => void): (msg: UiToSim) => 
         return session.runner.setPacing(msg.pacing);
       case 'subscribe':
         try {
-          post({ type: 'subscribed', instance: msg.instance, variable: msg.variable, column: session.subscribe(msg.instance, msg.variable) });
+          session.subscribe(msg.instance, msg.variable);
         } catch (e) {
           post({ type: 'subscribe-error', instance: msg.instance, variable: msg.variable, message: (e as Error).message });
         }

@@ -103,7 +103,8 @@ export class App {
         this.status(m.status);
         return;
       case 'subscribed': {
-        this.live.addColumn(m.column);
+        // Also sent for a variable that already is a column (see protocol.ts).
+        if (!this.live.columns.some((c) => c.model === m.column.model && c.variable === m.column.variable)) this.live.addColumn(m.column);
         const key = `${m.instance}.${m.variable}`;
         this.subscriptions.get(key)?.resolve(m.column);
         this.subscriptions.delete(key);

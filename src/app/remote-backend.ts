@@ -4,19 +4,28 @@
  * binary frames are OSKPackets (worker/telemetry/packet.ts) carrying the column layout and one
  * row per step (frames.ts). This adapter turns them into the same protocol messages the in-page
  * worker sends. What the wire does not carry is said plainly: the server has no status frames,
- * so the run state is inferred from the replies and the telemetry, and loading, subscriptions
- * and the table download are the server's own business (its table file is on its disk).
+ * so the run state is inferred from the replies and the telemetry, and loading and the table
+ * download are the server's own business (its table file is on its disk). Subscriptions are
+ * `subscribe` commands; the server answers them with a longer layout. The readable variables
+ * for the Plot dialog come from three `help` replies sent on connect. Those commands are this
+ * adapter's own: their replies do not reach the console.
  */
 import type { RunnerStatus } from '../../worker/control/run-control-types.js';
 import type { SimState } from '../../worker/kernel/simulation-types.js';
 import { decodePacket } from '../../worker/telemetry/packet.js';
 import { TelemetryDecoder } from '../../worker/telemetry/frames.js';
-import type { SimToUi, UiToSim } from '../../worker/protocol.js';
+import { NUMERIC_TYPES } from '../../worker/kernel/telemetry-layout.js';
+import type { VarType } from '../../worker/kernel/model.js';
+import type { ColumnInfo, InstanceInfo, SimToUi, UiToSim, VariableInfo } from '../../worker/protocol.js';
 import type { SimBackend } from './backend.js';
 
 const BATCH_MS = 16;
 /** Command word → the state a successful reply leaves the simulator in. */
 const STATE_AFTER: Record<string, SimState> = { RUN: 'RUNNING', RESUME: 'RUNNING', STOP: 'PAUSED', PAUSE: 'PAUSED', SHUTDOWN: 'FINISHED' };
+const HELP_TOPICS = ['components', 'manipulatables', 'readables'] as const;
+
+/** A command sent and not yet answered; replies come back in order. */
+type Pending = (text: string, ok: boolean) => void;
 
 export class RemoteBackend implements SimBackend {
   readonly label = 'remote osk-sim --serve';
@@ -24,9 +33,12 @@ export class RemoteBackend implements SimBackend {
   private readonly ws: WebSocket;
   private readonly decoder = new TelemetryDecoder();
   private listener: (msg: SimToUi) => void = () => {};
-  private readonly pending: { id: number; word: string }[] = [];
+  private readonly pending: Pending[] = [];
   private layoutVersion = -1;
-  private width = 0;
+  private columns: readonly ColumnInfo[] | undefined;
+  private instances: InstanceInfo[] | undefined;
+  /** `loaded` was sent: it waits for the first layout and the instance list. */
+  private announced = false;
   private rows: { step: number; timeMs: number; values: Float64Array }[] = [];
   private timer: ReturnType<typeof setTimeout> | undefined;
   private status: RunnerStatus = { state: 'NOT_RUNNING', steps: 0, timeMs: 0, realTimeFactor: 0, pacing: 'realtime' };
@@ -35,7 +47,10 @@ export class RemoteBackend implements SimBackend {
   constructor(private readonly url: string) {
     this.ws = new WebSocket(url);
     this.ws.binaryType = 'arraybuffer';
-    this.ws.onopen = () => this.listener({ type: 'log', level: 'info', text: `Connected to ${url}` });
+    this.ws.onopen = () => {
+      this.listener({ type: 'log', level: 'info', text: `Connected to ${url}` });
+      this.askInstances();
+    };
     this.ws.onerror = () => this.listener({ type: 'log', level: 'error', text: `Cannot reach the simulator at ${url} (is osk-sim --serve running, and is this page's origin allowed?)` });
     this.ws.onclose = (e) => {
       this.listener({ type: 'log', level: 'warn', text: `Connection to ${url} closed (${e.code}${e.reason ? `: ${e.reason}` : ''})` });
@@ -55,12 +70,14 @@ export class RemoteBackend implements SimBackend {
           this.listener({ type: 'reply', id: msg.id, text: `Not connected to ${this.url}.`, ok: false });
           return;
         }
-        this.pending.push({ id: msg.id, word: msg.line.trim().split(/\s+/)[0]!.toUpperCase() });
-        this.ws.send(msg.line);
+        this.request(msg.line, (text, ok) => {
+          this.listener({ type: 'reply', id: msg.id, text, ok });
+          const next = ok ? STATE_AFTER[msg.line.trim().split(/\s+/)[0]!.toUpperCase()] : undefined;
+          if (next) this.setStatus({ state: next });
+        });
         return;
       case 'subscribe':
-        this.listener({ type: 'subscribe-error', instance: msg.instance, variable: msg.variable, message: 'a remote simulator sends only its logged columns' });
-        return;
+        return this.subscribe(msg.instance, msg.variable);
       default:
         this.listener({ type: 'log', level: 'warn', text: `The remote simulator does not support "${msg.type}" (its pacing is set by --fast, its table is written to its own output file).` });
     }
@@ -72,12 +89,49 @@ export class RemoteBackend implements SimBackend {
     clearTimeout(this.timer);
   }
 
+  private request(line: string, done: Pending): void {
+    this.pending.push(done);
+    this.ws.send(line);
+  }
+
   private reply(text: string): void {
-    const cmd = this.pending.shift();
     const ok = /^\[[A-Z]+\] Command successful/.test(text);
-    this.listener({ type: 'reply', id: cmd?.id ?? 0, text, ok });
-    const next = cmd && ok ? STATE_AFTER[cmd.word] : undefined;
-    if (next) this.setStatus({ state: next });
+    const done = this.pending.shift();
+    if (done) done(text, ok);
+    else this.listener({ type: 'reply', id: 0, text, ok });
+  }
+
+  /**
+   * A new column arrives as a layout (before the reply); the reply then confirms it, or names
+   * the column that already carried the variable.
+   */
+  private subscribe(instance: string, variable: string): void {
+    const refuse = (message: string) => this.listener({ type: 'subscribe-error', instance, variable, message });
+    if (this.ws.readyState !== WebSocket.OPEN) return refuse(`Not connected to ${this.url}.`);
+    this.request(`subscribe ${instance} ${variable}`, (text, ok) => {
+      const column = this.columns?.find((c) => c.model === instance && c.variable === variable);
+      if (!ok) refuse(text.replace(/^\[\w+\] (Error: )?/, ''));
+      else if (column) this.listener({ type: 'subscribed', instance, variable, column });
+      else refuse('the simulator sent no layout with this column');
+    });
+  }
+
+  private askInstances(): void {
+    const replies: string[] = [];
+    for (const topic of HELP_TOPICS) {
+      this.request(`help ${topic}`, (text) => {
+        replies.push(text);
+        if (replies.length < HELP_TOPICS.length) return;
+        this.instances = instancesFromHelp(replies[0]!, replies[1]!, replies[2]!);
+        this.announce();
+      });
+    }
+  }
+
+  private announce(): void {
+    if (this.announced || !this.columns || !this.instances) return;
+    this.announced = true;
+    this.listener({ type: 'loaded', file: this.url, columns: this.columns, instances: this.instances, intervalMs: 0 });
   }
 
   private packet(raw: Uint8Array): void {
@@ -90,12 +144,21 @@ export class RemoteBackend implements SimBackend {
     if (!ev) return;
     if (ev.kind === 'layout') {
       this.flush();
+      const old = this.columns;
       this.layoutVersion = ev.version;
-      this.width = ev.columns.length;
-      this.listener({ type: 'loaded', file: this.url, columns: ev.columns, instances: [], intervalMs: 0 });
+      this.columns = ev.columns;
+      if (!this.announced) return this.announce();
+      // Columns appended by a subscription (anyone's) join the store; anything else starts over.
+      const grown = old !== undefined && old.length <= ev.columns.length && old.every((c, i) => sameColumn(c, ev.columns[i]!));
+      if (!grown) {
+        this.listener({ type: 'loaded', file: this.url, columns: ev.columns, instances: this.instances ?? [], intervalMs: 0 });
+        return;
+      }
+      for (const column of ev.columns.slice(old.length)) this.listener({ type: 'subscribed', instance: column.model, variable: column.variable, column });
       return;
     }
-    if (ev.version !== this.layoutVersion || ev.frame.values.length !== this.width) return;
+    // Rows before `loaded` would have no columns to go to.
+    if (!this.announced || ev.version !== this.layoutVersion || ev.frame.values.length !== this.columns?.length) return;
     this.rows.push({ step: ev.frame.step, timeMs: ev.frame.timeMs, values: ev.frame.values });
     this.timer ??= setTimeout(() => this.flush(), BATCH_MS);
   }
@@ -106,13 +169,14 @@ export class RemoteBackend implements SimBackend {
     this.timer = undefined;
     const n = this.rows.length;
     if (n === 0) return;
-    const values = new Float64Array(n * this.width);
-    this.rows.forEach((r, i) => values.set(r.values, i * this.width));
+    const width = this.rows[0]!.values.length;
+    const values = new Float64Array(n * width);
+    this.rows.forEach((r, i) => values.set(r.values, i * width));
     const last = this.rows[n - 1]!;
     this.listener({
       type: 'telemetry',
       rows: n,
-      width: this.width,
+      width,
       steps: Float64Array.from(this.rows, (r) => r.step),
       times: Float64Array.from(this.rows, (r) => r.timeMs),
       values,
@@ -130,4 +194,36 @@ export class RemoteBackend implements SimBackend {
     this.status = { ...this.status, ...change };
     this.listener({ type: 'status', status: this.status });
   }
+}
+
+function sameColumn(a: ColumnInfo, b: ColumnInfo): boolean {
+  return a.header === b.header && a.model === b.model && a.variable === b.variable && a.unit === b.unit;
+}
+
+/**
+ * The numeric variables of every instance, from the replies to `help components`,
+ * `help manipulatables` and `help readables` (formats of worker/control/commands.ts: `name
+ * (class C)` lines; per class a line with its name, 38 dashes, then `field (type)` lines).
+ * Units are not in the help texts; a subscribed column's layout line carries its unit.
+ */
+export function instancesFromHelp(components: string, manipulatables: string, readables: string): InstanceInfo[] {
+  const fields = new Map<string, VariableInfo[]>();
+  for (const text of [manipulatables, readables]) {
+    const lines = text.split('\n');
+    let cls: VariableInfo[] | undefined;
+    lines.forEach((line, i) => {
+      if (/^-{38}$/.test(lines[i + 1] ?? '')) {
+        cls = fields.get(line) ?? [];
+        fields.set(line, cls);
+        return;
+      }
+      const m = /^(\w+) \((\S+)\)$/.exec(line);
+      if (m && cls && NUMERIC_TYPES.has(m[2] as VarType)) cls.push({ name: m[1]! });
+    });
+  }
+  return [...components.matchAll(/^(\S+) \(class (\S+)\)$/gm)].map(([, name, className]) => ({
+    name: name!,
+    className: className!,
+    variables: [...(fields.get(className!) ?? [])].sort((a, b) => a.name.localeCompare(b.name)),
+  }));
 }

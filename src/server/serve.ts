@@ -2,7 +2,8 @@
  * `osk-sim INPUT OUTPUT --serve`: the simulator as a server, as Java OSK was for its MMI
  * (sockets 1500/1510/1520), on one WebSocket port: a text frame is a command line and gets its
  * reply as a text frame; every telemetry frame goes to every client as binary frames holding one
- * OSKPacket each (layout first, on connect). Optionally a plain TCP Celestia stream.
+ * OSKPacket each (layout first, on connect, and again whenever a subscription changes it).
+ * Optionally a plain TCP Celestia stream.
  */
 import { createServer as createHttpServer, type IncomingMessage } from 'node:http';
 import { createServer as createTcpServer, type AddressInfo, type Server, type Socket } from 'node:net';
@@ -64,7 +65,7 @@ export async function startServer(sim: SimulationApi, opts: ServeOptions): Promi
   const runner = new SimRunner(sim, { pacing: opts.pacing });
   const engine = new CommandEngine(sim, runner);
   const maxBuffered = opts.maxBufferedBytes ?? DEFAULT_MAX_BUFFERED;
-  const encoder = new TelemetryEncoder(sim.columns);
+  const encoder = new TelemetryEncoder(sim.telemetryColumns);
   const clients = new Set<WebSocket>();
   const celestiaClients = new Set<Socket>();
   const structure = findStructure(sim);
@@ -125,6 +126,12 @@ export async function startServer(sim: SimulationApi, opts: ServeOptions): Promi
       flushQueued = true;
       setImmediate(flush);
     }
+  });
+  // A subscription (from any client) changes every client's layout: the rows of the old layout
+  // go out first, then the new layout, before the reply to the subscribe and any later row.
+  sim.onLayout((columns) => {
+    packets.push(...encoder.setColumns(columns, sim.time.simulatedMissionTime));
+    flush();
   });
   const celestiaRecord = (structure: SimInstance): string => {
     if (celestiaBroken) return '';

@@ -243,10 +243,26 @@ describe('browser MMI', () => {
       await poll(() => byId('log').textContent()).toContain(`Connected to ${wsUrl}`);
       await poll(() => byId('log').textContent()).toContain(`Loaded ${wsUrl}`);
       expect(await byId('source').textContent()).toBe(`${wsUrl} · remote osk-sim --serve`);
+      // Plot dialog → a variable the input does not log: subscribed on the server, plotted here.
+      // (Before the run: a browser falls behind a --fast run within seconds and is dropped.)
+      await menu('menu-figures', 'menu-figures-plot');
+      await byId('plot-dialog-instance').selectOption('00_HPBottle.outputPort');
+      await byId('plot-dialog-variable').selectOption('temperature');
+      await byId('plot-dialog-add').click();
+      const header = '00_HPBOTTLE.OUTPUTPORT-TEMPERATURE';
+      await poll(() => byId(`plot-dialog-column-${header}`).isChecked()).toBe(true);
+      const plots = page.locator('[data-testid^="plot-"][data-testid$="-png"]');
+      const before = await plots.count();
+      await byId('plot-dialog-create').click();
+      await poll(() => plots.count()).toBe(before + 1);
+      const plot = (await plots.nth(before).getAttribute('data-testid'))!.replace(/-png$/, '');
+      expect(await byId(plot).locator('.u-legend').textContent()).toContain(`${header} [K]`);
       expect(await command('run')).toBe('[RUN] Command successful: "run".');
       await poll(() => byId('run-state-state').textContent()).toBe('RUNNING');
       await poll(steps).toBeGreaterThan(100);
       await poll(() => countColour('[data-testid="ground-track-canvas"]', [0xff, 0x52, 0x52], 30)).toBeGreaterThan(100);
+      await poll(() => countColour(`[data-testid="${plot}"] canvas`, [0x4f, 0xc3, 0xf7])).toBeGreaterThan(100);
+      await poll(() => byId('log-values').textContent()).toContain(header);
       expect(await command('stop')).toBe('[STOP] Command successful: "stop".');
       await poll(() => byId('run-state-state').textContent()).toBe('PAUSED');
       expect(await command('shutdown')).toMatch(/^\[SHUTDOWN\] Command successful/);

@@ -14,6 +14,7 @@ import type {
   TelemetryFrame,
 } from '../../worker/kernel/simulation-types.js';
 import { TIME_HANDLER_CLASS, TIME_HANDLER_VARIABLES, TimeHandler } from '../../worker/kernel/time-handler.js';
+import { TelemetryLayout } from '../../worker/kernel/telemetry-layout.js';
 
 export class FakeBottle {
   description: string | null = null;
@@ -58,7 +59,7 @@ export interface FakeOptions {
   stepCostMs?: number;
   /** Called in every step (e.g. to advance a ManualScheduler's clock). */
   onStep?: () => void;
-  /** Columns of a frame: ptotal, mass, then copies of ptotal (to make frames heavy). */
+  /** Logged columns: ptotal, mass, then copies of ptotal (to make frames heavy). */
   width?: number;
 }
 
@@ -71,6 +72,8 @@ export class FakeSim implements SimulationApi {
   readonly kernel = { caseDescription: 'test' };
   readonly columns: readonly TableColumnInfo[];
   readonly instances: InstanceRegistry;
+  /** The kernel's own subscription logic, over this fake's instances. */
+  private readonly layout: TelemetryLayout;
   readonly table: string[] = [];
   readonly frames: TelemetryFrame[] = [];
   private _state: SimState = 'NOT_RUNNING';
@@ -123,6 +126,8 @@ export class FakeSim implements SimulationApi {
     const byName = new Map(all.map((i) => [i.name, i]));
     const names = [...byName.keys()].sort();
     this.instances = { get: (n) => byName.get(n), names: () => names };
+    const bottle = this.bottle as unknown as Record<string, unknown>;
+    this.layout = new TelemetryLayout(this.instances, this.columns.map((column) => ({ column, target: bottle })));
     this.onFrame((f) => this.frames.push(f));
   }
 
@@ -131,6 +136,15 @@ export class FakeSim implements SimulationApi {
   }
   get steps(): number {
     return this._steps;
+  }
+  get telemetryColumns(): readonly TableColumnInfo[] {
+    return this.layout.columns;
+  }
+  subscribe(instance: string, variable: string): TableColumnInfo {
+    return this.layout.subscribe(instance, variable);
+  }
+  onLayout(listener: (columns: readonly TableColumnInfo[]) => void): () => void {
+    return this.layout.onLayout(listener);
   }
 
   start(): void {
@@ -182,12 +196,9 @@ export class FakeSim implements SimulationApi {
   }
 
   private emit(): void {
-    const frame: TelemetryFrame = {
-      step: this._steps,
-      timeMs: this.time.simulatedMissionTime,
-      values: new Float64Array(this.columns.length).fill(this.bottle.ptotal),
-    };
-    frame.values[1] = this.bottle.mass;
+    const values = new Float64Array(this.layout.columns.length);
+    this.layout.read(values);
+    const frame: TelemetryFrame = { step: this._steps, timeMs: this.time.simulatedMissionTime, values };
     for (const l of this.frameListeners) l(frame);
   }
 }

@@ -48,6 +48,7 @@ export class CommandEngine implements CommandExecutor {
       SETA: (t) => this.withArgs(t, 4, () => this.seta(t)),
       SHUTDOWN: (t) => this.withArgs(t, 0, () => this.shutdown(t)),
       STOP: (t) => this.withArgs(t, 0, () => this.hold(t, 'stopped')),
+      SUBSCRIBE: (t) => this.withArgs(t, 2, () => this.subscribe(t)),
     };
   }
 
@@ -151,6 +152,14 @@ export class CommandEngine implements CommandExecutor {
     }
     arr.values[checkBounds(arr.values, index, position)] = value;
     return ok(t, `Command successful ("${t[0]}"): ${name}.${field}[${position}] = "${text}".`);
+  }
+
+  /** osk-web's: adds a variable to the telemetry frames (the kernel refuses non-numbers). */
+  private subscribe(t: readonly string[]): CommandReply {
+    const [, name = '', field = ''] = t;
+    this.field(this.instance(name), field);
+    this.sim.subscribe(name, field);
+    return ok(t, `Command successful ("${t[0]}"): ${name}.${field} is sent with every step.`);
   }
 
   private call(t: readonly string[]): CommandReply {

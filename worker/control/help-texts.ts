@@ -17,6 +17,8 @@ const INSTANCE =
 const FIELD =
   '<field> is the name of a variable of that instance. It is case sensitive; ' +
   '"help <instance>" lists its Manipulatables and Readables.';
+/** How the commands that take <instance> <field> name a variable. */
+const ADDRESS = `${INSTANCE}\n\n${FIELD}`;
 const POSITION = '<position> is the index in the one-dimensional array; the first element is 0.';
 const BETWEEN_STEPS =
   'The value takes effect at the next step boundary: commands are applied between two time ' +
@@ -58,9 +60,7 @@ export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
       'Returns the value of a variable (Manipulatable or Readable), printed as Java prints it. ' +
         'For an array it returns all elements.',
       '',
-      INSTANCE,
-      '',
-      FIELD,
+      ADDRESS,
       '',
       'Examples:',
       'get 00_HPBottle ptotal',
@@ -75,9 +75,7 @@ export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
       '',
       'Returns the value of one element of a one-dimensional array variable.',
       '',
-      INSTANCE,
-      '',
-      FIELD,
+      ADDRESS,
       '',
       POSITION,
       '',
@@ -151,9 +149,7 @@ export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
       '',
       'Sets the value of a manipulatable variable. ' + BETWEEN_STEPS,
       '',
-      INSTANCE,
-      '',
-      FIELD,
+      ADDRESS,
       '',
       '<value> is the new value: a number, true or false, or a text without blanks. ' +
         'A model does not re-run its "init" by itself; use call for that.',
@@ -170,9 +166,7 @@ export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
       '',
       'Sets the value of one element of a manipulatable one-dimensional array. ' + BETWEEN_STEPS,
       '',
-      INSTANCE,
-      '',
-      FIELD,
+      ADDRESS,
       '',
       POSITION,
       '',
@@ -200,6 +194,24 @@ export const COMMAND_HELP: Readonly<Record<string, CommandHelp>> = {
       '',
       'Holds a running simulation after the current time step; "resume" continues it. ' +
         'Use "shutdown" to finish the result table.',
+    ),
+  },
+  SUBSCRIBE: {
+    summary: 'Sends a variable with every telemetry step (osk-web; not in Java OSK).',
+    details: lines(
+      'subscribe <instance> <field>',
+      '',
+      'Adds a numeric variable (double, int, long or boolean) to the telemetry that is sent ' +
+        'after every step, after the logged columns: the browser plots and the clients of ' +
+        'osk-sim --serve receive it, which get a new column layout first. The result table ' +
+        'is not changed. A variable that is already sent stays where it is. There is no ' +
+        'unsubscribe. This command is an osk-web extension; Java OSK 3.7 has no such command.',
+      '',
+      ADDRESS,
+      '',
+      'Examples:',
+      'subscribe 22_Structure wQuat',
+      'subscribe 00_HPBottle.outputPort pressure',
     ),
   },
 };

@@ -40,13 +40,16 @@ export interface TableColumnInfo {
   readonly unit?: string;
 }
 
-/** One step's telemetry: the values of every logged column after the step. */
+/** One step's telemetry: the values of every telemetry column after the step. */
 export interface TelemetryFrame {
   /** Steps done (0 = the state after the initial boundary iteration). */
   readonly step: number;
   /** Mission time in ms since the Unix epoch (the time stamp of the step's end). */
   readonly timeMs: number;
-  /** One value per column of `Simulation.columns` (NaN for non-numeric). */
+  /**
+   * One value per entry of `telemetryColumns` at the time of the frame: the logged columns,
+   * then the subscribed ones (NaN for non-numeric). Reused by the next frame: copy to keep.
+   */
   readonly values: Float64Array;
 }
 
@@ -55,7 +58,10 @@ export interface SimulationApi {
   readonly log: SimLog;
   readonly time: TimeHandler;
   readonly instances: InstanceRegistry;
+  /** The logged columns of the result table. */
   readonly columns: readonly TableColumnInfo[];
+  /** The columns of a telemetry frame: `columns`, then the subscribed variables. */
+  readonly telemetryColumns: readonly TableColumnInfo[];
   readonly state: SimState;
   /** Steps done so far. */
   readonly steps: number;
@@ -76,6 +82,15 @@ export interface SimulationApi {
   onFrame(listener: (frame: TelemetryFrame) => void): () => void;
   /** Called with every chunk of result-table text as it is written. */
   onTable(listener: (chunk: string) => void): () => void;
-  /** Reads a variable of an instance by name (for telemetry subscriptions of non-logged values). */
+  /** Reads a variable of an instance by name. */
   read(instance: string, variable: string): unknown;
+  /**
+   * Adds a numeric scalar variable (double, int, long, boolean) of any instance to every later
+   * frame; returns its column (the existing one if it is already a column). Throws an Error
+   * naming the problem for an unknown instance or field, an array or a non-numeric field.
+   * The result table is not affected.
+   */
+  subscribe(instance: string, variable: string): TableColumnInfo;
+  /** Called with the new `telemetryColumns` whenever they change. Returns an unsubscribe function. */
+  onLayout(listener: (columns: readonly TableColumnInfo[]) => void): () => void;
 }

@@ -11,6 +11,7 @@ import type { Model, ModelClass } from './model.js';
 import { TableWriter, type TableColumn } from './table-writer.js';
 import type { InstanceRegistry, SimState, SimulationApi, TableColumnInfo, TelemetryFrame } from './simulation-types.js';
 import type { SimConfig } from './config.js';
+import { TelemetryLayout, addListener } from './telemetry-layout.js';
 
 export const PROGRAM_NAME = 'osk-web 0.1.0 (OpenSimKit 3.7 compatible)';
 
@@ -53,7 +54,11 @@ export class Simulation implements SimulationApi {
   private readonly tableListeners: ((chunk: string) => void)[] = [];
   private readonly finiteChecks: FiniteCheck[];
   private readonly logged: readonly LoggedColumn[];
-  /** Values of the last finite state, written as the end row when a state turns non-finite. */
+  private readonly layout: TelemetryLayout;
+  /**
+   * Values of the last finite state, written as the end row when a state turns non-finite
+   * (only the logged prefix is read back; subscriptions make the frames longer).
+   */
   private frameValues: Float64Array;
   private lastFiniteValues: Float64Array;
   private frozen = false;
@@ -63,7 +68,11 @@ export class Simulation implements SimulationApi {
     this.log = options.log ?? new SimLog();
     this.system = buildSystem(config, { sets: options.sets ?? [], lenient: options.lenient ?? false, log: this.log });
     this.logged = this.system.columns;
-    this.columns = this.logged.map((c) => (c.spec.unit === undefined ? { header: c.header, model: c.model, variable: c.variable } : { header: c.header, model: c.model, variable: c.variable, unit: c.spec.unit }));
+    this.layout = new TelemetryLayout(
+      this.system.instances,
+      this.logged.map((c) => ({ column: c.spec.unit === undefined ? { header: c.header, model: c.model, variable: c.variable } : { header: c.header, model: c.model, variable: c.variable, unit: c.spec.unit }, target: c.target })),
+    );
+    this.columns = this.layout.columns;
     this.frameValues = new Float64Array(this.logged.length);
     this.lastFiniteValues = new Float64Array(this.logged.length);
     this.finiteChecks = collectFiniteChecks(this.system.models);
@@ -107,12 +116,21 @@ export class Simulation implements SimulationApi {
   get steps(): number {
     return this._steps;
   }
+  get telemetryColumns(): readonly TableColumnInfo[] {
+    return this.layout.columns;
+  }
 
   onFrame(listener: (frame: TelemetryFrame) => void): () => void {
-    return subscribe(this.frameListeners, listener);
+    return addListener(this.frameListeners, listener);
   }
   onTable(listener: (chunk: string) => void): () => void {
-    return subscribe(this.tableListeners, listener);
+    return addListener(this.tableListeners, listener);
+  }
+  onLayout(listener: (columns: readonly TableColumnInfo[]) => void): () => void {
+    return this.layout.onLayout(listener);
+  }
+  subscribe(instance: string, variable: string): TableColumnInfo {
+    return this.layout.subscribe(instance, variable);
   }
 
   read(instance: string, variable: string): unknown {
@@ -202,9 +220,11 @@ export class Simulation implements SimulationApi {
   }
 
   private emitFrame(): void {
+    const width = this.layout.columns.length;
+    // Grows only after a subscription (every slot is written below; nothing to copy).
+    if (this.frameValues.length !== width) this.frameValues = new Float64Array(width);
     const values = this.frameValues;
-    const cols = this.logged;
-    for (let i = 0; i < cols.length; i++) values[i] = toFrameNumber(cols[i]!.target[cols[i]!.variable]);
+    this.layout.read(values);
     const timeMs = this.system.time.simulatedMissionTime;
     // Double buffer: the previous frame's values become the fallback for a non-finite step.
     this.frameValues = this.lastFiniteValues;
@@ -215,24 +235,12 @@ export class Simulation implements SimulationApi {
   }
 }
 
-function subscribe<T>(list: T[], item: T): () => void {
-  list.push(item);
-  return () => {
-    const i = list.indexOf(item);
-    if (i >= 0) list.splice(i, 1);
-  };
-}
-
 function isNumeric(c: LoggedColumn): boolean {
   return c.spec.type !== 'String';
 }
 
 function fromFrame(c: LoggedColumn, v: number): number | boolean {
   return c.spec.type === 'boolean' ? v !== 0 : v;
-}
-
-function toFrameNumber(v: unknown): number {
-  return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
 }
 
 const probes = new WeakMap<object, FiniteProbe>();

@@ -5,7 +5,9 @@
  * |------|---------------------------------------------------------------------------------|
  * | 0    | column layout: UTF-8 text, one line per column, `header\tmodel\tvariable\tunit`  |
  * |      | (lines joined by `\n`, unit empty when unknown); sent on connect and on change   |
- * | 1    | one row of values after a step: IEEE-754 doubles, big-endian                     |
+ * |      | (a subscription appends a column: new version, sent before the next row)         |
+ * | 1    | one row of values after a step: IEEE-754 doubles, big-endian, one per column     |
+ * |      | of the layout (the logged columns, then the subscribed ones)                     |
  *
  * Each data area starts with an 8-byte part header: bytes 0–1 part index, 2–3 part count,
  * 4–7 layout version (all unsigned big-endian). A message larger than one packet is split into
