@@ -114,6 +114,30 @@ describe('SeqModSim step order', () => {
     expect(sim.state).toBe('FINISHED');
     expect(table()).toMatch(/\nEnd time: .*\nSimulation duration: .*\n$/);
   });
+  it('ends the run with an error naming the model when a model throws inside a sub-mesh', () => {
+    const models = recorders.replace('<model name="B" class="test.Recorder"/>', '<model name="B" class="test.Recorder"><variable name="throwIteration">true</variable></model>');
+    const meshes = `<meshes>
+      <mesh name="top" level="top"><model>A</model><mesh>sub</mesh><model>C</model></mesh>
+      <mesh name="sub" level="sub"><model>B</model></mesh></meshes>`;
+    const { sim, table } = load(system(models, meshes));
+    expect(() => sim.start()).toThrow("Model 'B' failed in the initial iteration: boom");
+    expect(sim.state).toBe('FINISHED');
+    const again = load(system(models.replace('<variable name="throwIteration">true</variable>', ''), meshes));
+    again.sim.start();
+    (again.sim.instances.get('B')!.target as { throwIteration: boolean }).throwIteration = true;
+    let error: unknown;
+    try {
+      again.sim.step();
+    } catch (e) {
+      error = e;
+    }
+    expect(error).toBeInstanceOf(OskRunError);
+    expect((error as OskRunError).model).toBe('B');
+    expect((error as Error).message).toBe("Model 'B' failed in step 1: boom");
+    expect(again.sim.state).toBe('FINISHED');
+    expect(again.table()).toMatch(/\nEnd time: .*\nSimulation duration: .*\n$/);
+    expect(table()).toMatch(/\nEnd time: /);
+  });
 });
 
 describe('provider/subscriber table', () => {

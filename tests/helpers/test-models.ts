@@ -31,11 +31,14 @@ export class Recorder extends Model {
     variables: {
       againPasses: { type: 'int', access: 'manipulatable' },
       failIteration: { type: 'boolean', access: 'manipulatable' },
+      throwIteration: { type: 'boolean', access: 'manipulatable' },
       value: { type: 'double', access: 'readable' },
     },
   });
   againPasses = 0;
   failIteration = false;
+  /** Simulates a defect: iterationStep throws instead of returning an error code. */
+  throwIteration = false;
   value = 0;
   private pending = 0;
   override timeStep(time: number, dt: number): number {
@@ -54,6 +57,7 @@ export class Recorder extends Model {
   override iterationStep(): number {
     calls.push(`${this.name}.iter`);
     if (this.failIteration) return 1;
+    if (this.throwIteration) throw new TypeError('boom');
     if (this.pending > 0) {
       this.pending--;
       return -1;

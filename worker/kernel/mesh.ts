@@ -15,6 +15,8 @@ export class Mesh {
   /** Passes used by the last iterationStep() (for diagnostics and tests). */
   lastPasses = 0;
   items: MeshItem[] = [];
+  /** The item being called; left set only when a call threw, so the failing model can be named. */
+  active: MeshItem | null = null;
 
   constructor(
     readonly name: string,
@@ -29,26 +31,33 @@ export class Mesh {
       this.lastPasses = pass + 1;
       for (let i = items.length - 1; i >= 0; i--) {
         const item = items[i]!;
+        this.active = item;
         // A sub-mesh runs its whole iteration inside the parent's backward pass.
         const r = item instanceof Mesh ? item.iterationStep() : item.backIterStep();
         if (r === 1) {
           this.log.error(`Mesh '${this.name}': backiteration step error in '${item.name}'.`, this.name);
-          return 1;
+          return this.done(1);
         }
       }
       let converged = true;
       for (const item of items) {
         if (item instanceof Mesh) continue;
+        this.active = item;
         const r = item.iterationStep();
         if (r === 1) {
           this.log.error(`Mesh '${this.name}': iteration step error in '${item.name}'.`, this.name);
-          return 1;
+          return this.done(1);
         }
         if (r === STEP_AGAIN) converged = false;
       }
-      if (converged) return STEP_OK;
+      if (converged) return this.done(STEP_OK);
     }
     this.log.error(`Maximum number of iterations of mesh '${this.name}' exceeded!`, this.name);
-    return STEP_OK;
+    return this.done(STEP_OK);
+  }
+
+  private done(code: number): number {
+    this.active = null;
+    return code;
   }
 }

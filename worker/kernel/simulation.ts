@@ -8,6 +8,7 @@ import { buildSystem, type BuiltSystem, type LoggedColumn } from './build.js';
 import { OskRunError } from './errors.js';
 import { SimLog } from './log.js';
 import type { Model, ModelClass } from './model.js';
+import { Mesh } from './mesh.js';
 import { TableWriter, type TableColumn } from './table-writer.js';
 import type { InstanceRegistry, SimState, SimulationApi, TableColumnInfo, TelemetryFrame } from './simulation-types.js';
 import type { SimConfig } from './config.js';
@@ -147,8 +148,14 @@ export class Simulation implements SimulationApi {
     this.log.info('Starting simulation...', 'SimKernel');
     this.table.writeHeader();
     this.log.info('Initial system boundary condition iteration...', 'SimKernel');
+    let converged = false;
+    try {
+      converged = this.iterateMeshes();
+    } catch (e) {
+      this.failOnDefect(e, undefined, 'the initial iteration');
+    }
     // OSK 3.7: a failed initial iteration skips the first row but does not stop the run.
-    if (this.iterateMeshes()) this.table.writeFirstRow();
+    if (converged) this.table.writeFirstRow();
     this.emitFrame();
   }
 
@@ -157,14 +164,24 @@ export class Simulation implements SimulationApi {
     const time = this.simTime;
     // Read each step: `set timeHandler stepSize` between steps changes the step length.
     const dt = this.system.time.stepSize / 1000;
-    for (const m of this.system.timeStepModels) {
-      if (m.timeStep(time, dt) !== 0) this.fail(`Model '${m.name}' - timestep error! time: ${time}`, m.name);
+    // A model that throws (a defect, not a step error code) still ends the run cleanly.
+    let current: Model | undefined;
+    try {
+      for (const m of this.system.timeStepModels) {
+        current = m;
+        if (m.timeStep(time, dt) !== 0) this.fail(`Model '${m.name}' - timestep error! time: ${time}`, m.name);
+      }
+      current = undefined;
+      this.system.providerSubscriber.calc();
+      for (const m of this.system.regulStepModels) {
+        current = m;
+        if (m.regulStep() !== 0) this.fail(`Model '${m.name}' - regulation step error!`, m.name);
+      }
+      current = undefined;
+      if (!this.iterateMeshes()) this.fail('Mesh iteration failed.');
+    } catch (e) {
+      this.failOnDefect(e, current, `step ${this._steps + 1}`);
     }
-    this.system.providerSubscriber.calc();
-    for (const m of this.system.regulStepModels) {
-      if (m.regulStep() !== 0) this.fail(`Model '${m.name}' - regulation step error!`, m.name);
-    }
-    if (!this.iterateMeshes()) this.fail('Mesh iteration failed.');
     this.system.time.update();
     this._steps++;
     this.checkFinite();
@@ -196,6 +213,13 @@ export class Simulation implements SimulationApi {
   private iterateMeshes(): boolean {
     for (const mesh of this.system.topMeshes) if (mesh.iterationStep() === 1) return false;
     return true;
+  }
+
+  /** A model threw (a defect, not an OSK error code): the run ends as for a failed step. */
+  private failOnDefect(e: unknown, current: Model | undefined, where: string): never {
+    if (e instanceof OskRunError) throw e;
+    const name = (current ?? activeModel(this.system.topMeshes))?.name;
+    this.fail(`Model '${name ?? '?'}' failed in ${where}: ${e instanceof Error ? e.message : String(e)}`, name);
   }
 
   /** Ends the run; the host reports the error (it is not logged here, to be said once). */
@@ -266,4 +290,14 @@ function finiteProbe(cls: ModelClass): FiniteProbe {
 
 function collectFiniteChecks(models: readonly Model[]): FiniteCheck[] {
   return models.map((model) => ({ model, probe: finiteProbe(model.constructor as ModelClass) }));
+}
+
+/** The model a mesh iteration was calling when it threw (the chain of still-active meshes). */
+function activeModel(meshes: readonly Mesh[]): Model | undefined {
+  for (const mesh of meshes) {
+    let item: Mesh | Model | null = mesh.active;
+    while (item instanceof Mesh) item = item.active;
+    if (item) return item;
+  }
+  return undefined;
 }
