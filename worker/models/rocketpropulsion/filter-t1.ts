@@ -51,13 +51,6 @@ export class FilterT1 extends GasLineElement {
     this.referencePressureLoss = this.referencePressureLoss * 1e5;
   }
 
-  private readInlet(): string | null {
-    const p = this.inputPort;
-    this.pin = p.pressure;
-    this.tin = p.temperature;
-    this.mfin = p.massflow;
-    return p.fluid;
-  }
 
   /** Housing-to-gas heat flow [W] at gas temperature tGas. */
   private housingHeat(tGas: number): number {
@@ -74,12 +67,7 @@ export class FilterT1 extends GasLineElement {
 
   override iterationStep(): number {
     const fluid = this.readInlet();
-    if (this.mfin <= MIN_FLOW) {
-      this.pout = this.pin;
-      this.tout = this.tin;
-      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
-      return STEP_OK;
-    }
+    if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
     const dp = (this.referencePressureLoss * this.mfin) / this.referenceMassFlow;
     const he = helium(this.pin - dp / 2, this.tin, this.gas);

@@ -79,6 +79,23 @@ export abstract class GasLineElement extends Model {
   tUpBackiter = 0;
   mfUpBackiter = 0;
 
+  /** Copies the inlet state into pin/tin/mfin; returns the fluid. */
+  protected readInlet(): string | null {
+    const p = this.inputPort;
+    this.pin = p.pressure;
+    this.tin = p.temperature;
+    this.mfin = p.massflow;
+    return p.fluid;
+  }
+
+  /** Without flow the element passes the inlet state on (at `pout`, normally the inlet pressure). */
+  protected passThrough(fluid: string | null, pout: number): number {
+    this.pout = pout;
+    this.tout = this.tin;
+    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    return STEP_OK;
+  }
+
   override backIterStep(): number {
     const out = this.outputPort;
     const bad = rejectsBoundaryDemand(out, 'port 1', this.name, this.ctx.log);

@@ -46,13 +46,6 @@ export class PRegT1 extends GasLineElement {
     this.qHFlow = 0.0;
   }
 
-  private readInlet(): string | null {
-    const p = this.inputPort;
-    this.pin = p.pressure;
-    this.tin = p.temperature;
-    this.mfin = p.massflow;
-    return p.fluid;
-  }
 
   /** Housing-to-gas heat flow [W] at gas temperature tGas. */
   private housingHeat(tGas: number): number {
@@ -73,10 +66,7 @@ export class PRegT1 extends GasLineElement {
     const c = this.pcoeff;
     if (this.mfin <= MIN_FLOW) {
       // OSK 3.7 quirk: without flow the outlet shows only the constant term of the polynomial.
-      this.pout = c[0]! * 1e5;
-      this.tout = this.tin;
-      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
-      return STEP_OK;
+      return this.passThrough(fluid, c[0]! * 1e5);
     }
     const pinBar = this.pin / 1e5;
     const jkc = jouleKelvinCoefficient(pinBar, this.tin, this.ctx.log);

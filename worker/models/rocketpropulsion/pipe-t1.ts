@@ -64,13 +64,6 @@ export class PipeT1 extends GasLineElement {
     this.massPElem = (this.specificMass * this.length) / SEGMENTS;
   }
 
-  private readInlet(): string | null {
-    const p = this.inputPort;
-    this.pin = p.pressure;
-    this.tin = p.temperature;
-    this.mfin = p.massflow;
-    return p.fluid;
-  }
 
   override timeStep(_time: number, dt: number): number {
     this.readInlet();
@@ -89,12 +82,7 @@ export class PipeT1 extends GasLineElement {
 
   override iterationStep(): number {
     const fluid = this.readInlet();
-    if (this.mfin <= MIN_FLOW) {
-      this.pout = this.pin;
-      this.tout = this.tin;
-      this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
-      return STEP_OK;
-    }
+    if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
     const he = helium(this.pin, this.tin, this.gas);
     const v = (4 * this.mfin) / (he.rho * PI_PIPE * Math.pow(d, 2));
