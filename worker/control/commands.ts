@@ -9,7 +9,8 @@ import type { VarType, VariableSpec } from '../kernel/model.js';
 import type { SimInstance, SimulationApi } from '../kernel/simulation-types.js';
 import { PROGRAM_NAME } from '../kernel/simulation.js';
 import { javaDoubleToString } from '../kernel/java-format.js';
-import { parseJavaBoolean, parseJavaDouble, parseJavaInt, parseJavaLong } from '../kernel/java-parse.js';
+import { parseJavaInt } from '../kernel/java-parse.js';
+import { parseScalar } from '../kernel/values.js';
 import { COMMAND_HELP, HELP_FOOTER } from './help-texts.js';
 import type { CommandExecutor, CommandReply, RunControl } from './run-control-types.js';
 
@@ -128,7 +129,7 @@ export class CommandEngine implements CommandExecutor {
     }
     let value: unknown;
     try {
-      value = parseValue(spec.type, text);
+      value = parseScalar(spec.type, text);
     } catch (e) {
       // OSK replies with the Java exception's toString() here.
       const cls = spec.type === 'boolean' ? 'IllegalArgumentException' : 'NumberFormatException';
@@ -146,7 +147,7 @@ export class CommandEngine implements CommandExecutor {
     const arr = this.array(inst, field);
     let value: number;
     try {
-      value = parseValue(elementType(arr.spec), text) as number;
+      value = parseScalar(elementType(arr.spec), text) as number;
     } catch (e) {
       throw new Refusal(`Error: ${(e as Error).message}`);
     }
@@ -288,21 +289,6 @@ function isIndexable(v: unknown): v is number[] {
 
 function elementType(spec: VariableSpec): VarType {
   return spec.type === 'int[]' ? 'int' : 'double';
-}
-
-function parseValue(type: VarType, text: string): unknown {
-  switch (type) {
-    case 'double':
-      return parseJavaDouble(text);
-    case 'int':
-      return parseJavaInt(text);
-    case 'long':
-      return parseJavaLong(text);
-    case 'boolean':
-      return parseJavaBoolean(text);
-    default:
-      return text;
-  }
 }
 
 /** As Java's toString: Double.toString, integers, booleans, the string (or "null"). */

@@ -43,14 +43,3 @@ export function setArray(target: object, field: string, spec: VariableSpec, text
   const parsed = texts.map((t) => parseScalar(spec.type, t) as number);
   for (let i = 0; i < parsed.length; i++) arr[i] = parsed[i]!;
 }
-
-/** Writes one element of an array field; throws RangeError when the index is out of bounds. */
-export function setArrayElement(target: object, field: string, spec: VariableSpec, index: number, text: string): void {
-  const arr = (target as Fields)[field] as number[];
-  if (!Number.isInteger(index) || index < 0 || index >= arr.length) throw new RangeError(`index ${index}`);
-  arr[index] = parseScalar(spec.type, text) as number;
-}
-
-export function readField(target: object, field: string): unknown {
-  return (target as Fields)[field];
-}

@@ -28,10 +28,6 @@ export function findModelClass(className: string): ModelClass | undefined {
   return registry.get(className);
 }
 
-export function registeredClassNames(): string[] {
-  return [...registry.keys()].sort();
-}
-
 registerModel(HPBottleT1);
 registerModel(PipeT1);
 registerModel(JunctionT1);

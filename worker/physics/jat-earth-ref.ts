@@ -113,17 +113,6 @@ export function jatMatMul(a: Mat3, b: Mat3): Mat3 {
   return r;
 }
 
-/** JAT's Matrix.times(VectorN), written into `out`. */
-export function jatMatVec(a: Mat3, v: ArrayLike<number>, out: number[]): number[] {
-  for (let i = 0; i < 3; i++) {
-    const ai = a[i]!;
-    let s = 0.0;
-    for (let k = 0; k < 3; k++) s += ai[k]! * v[k]!;
-    out[i] = s;
-  }
-  return out;
-}
-
 /** IAU 1980 nutation series, 106 terms: multipliers of l, l′, F, D, Ω, then dψ, dψ·T, dε, dε·T in 0.1 mas. */
 const NUTATION_TERMS: readonly (readonly number[])[] = [
   [0, 0, 0, 0, 1, -1719960, -1742, 920250, 89],
