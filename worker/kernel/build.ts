@@ -254,6 +254,8 @@ export function buildSystem(config: SimConfig, options: BuildOptions): BuiltSyst
     columns.push({ header: e.header ?? `${e.model}-${e.variable}`.toUpperCase(), format, model: e.model, variable: e.variable, spec, target });
   }
 
+  // OSK 3.7 quirk: models take their steps in alphabetical order of their names (a TreeMap),
+  // which decides the one-step lags between them.
   const sortedModels = [...models.values()].map((m) => m.model).sort((a, b) => (a.name < b.name ? -1 : a.name > b.name ? 1 : 0));
   const stepFlag = (m: Model, f: 'timeStep' | 'regulStep') => (m.constructor as ModelClass).descriptor[f];
   return {

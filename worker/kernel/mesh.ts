@@ -6,7 +6,7 @@
 import { STEP_AGAIN, STEP_OK, type Model } from './model.js';
 import type { SimLog } from './log.js';
 
-/** OSK 3.7: Mesh.maxCount. */
+/** OSK 3.7 quirk: Mesh.maxCount; past it the mesh logs an error and the run goes on. */
 export const MAX_MESH_PASSES = 20;
 
 export type MeshItem = Model | Mesh;
