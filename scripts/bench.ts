@@ -11,25 +11,45 @@ import '../tests/helpers/test-models.js';
 
 const MJD_PIN = '23_Environment.timeOriginMJD=56114.54898148148';
 
-function bench(name: string, file: string, steps: number): void {
+interface RunResult {
+  /** Stepping: start(), the steps and finish(), rows written. */
+  readonly ms: number;
+  /** Reading the XML and building the system (the gravity field included). */
+  readonly loadMs: number;
+  readonly peak: number;
+  readonly bytes: number;
+}
+
+/** One run of a reference input from load to finish, every step written to a table. */
+function runCase(file: string, steps: number): RunResult {
   const xml = readFileSync(file, 'utf8');
+  const t0 = performance.now();
   const sim = loadSimulation(xml, file, { sets: [MJD_PIN], log: new SimLog('error') });
+  const t1 = performance.now();
   let bytes = 0;
   sim.onTable((chunk) => {
     bytes += chunk.length;
   });
   let peak = 0;
-  const t0 = performance.now();
   sim.start();
   for (let i = 0; i < steps; i++) {
     sim.step();
     if ((i & 1023) === 0) peak = Math.max(peak, getHeapStatistics().used_heap_size);
   }
   sim.finish();
-  const ms = performance.now() - t0;
-  peak = Math.max(peak, getHeapStatistics().used_heap_size);
-  const rate = Math.round((steps / ms) * 1000);
-  console.log(`${name}: ${rate} steps/s, ${((ms * 1000) / steps).toFixed(1)} us/step, peak heap ${(peak / 2 ** 20).toFixed(1)} MB (${steps} steps, ${(bytes / 1024).toFixed(0)} KiB table)`);
+  return { ms: performance.now() - t1, loadMs: t1 - t0, peak: Math.max(peak, getHeapStatistics().used_heap_size), bytes };
+}
+
+/** The best of a few runs after a first (cold JIT) one, which is reported too. */
+function bench(name: string, file: string, steps: number, runs = 5): void {
+  const cold = runCase(file, steps);
+  let best = cold;
+  for (let i = 0; i < runs; i++) {
+    const r = runCase(file, steps);
+    if (r.ms < best.ms) best = r;
+  }
+  const rate = (r: RunResult) => Math.round((steps / r.ms) * 1000);
+  console.log(`${name}: ${rate(best)} steps/s, ${((best.ms * 1000) / steps).toFixed(1)} us/step, peak heap ${(best.peak / 2 ** 20).toFixed(1)} MB (${steps} steps, ${(best.bytes / 1024).toFixed(0)} KiB table; load ${best.loadMs.toFixed(1)} ms; first run in a fresh process ${rate(cold)} steps/s, load ${cold.loadMs.toFixed(0)} ms)`);
 }
 
 /** A long run of a small test system: the heap must not grow with the number of steps. */
@@ -65,9 +85,10 @@ function longRun(steps: number): void {
 
 const fixtures = new URL('../tests/fixtures/', import.meta.url).pathname;
 const factor1 = (which: string) => `${fixtures}${which}/input.xml`;
-bench('engine-off', factor1('engine-off-factor1'), 20000);
+bench('engine-off', factor1('engine-off-factor1'), 731);
 bench('engine-on', factor1('engine-on'), 300);
-bench('engine-on (warm, 3000 steps)', factor1('engine-on'), 3000);
+bench('engine-off (20000 steps)', factor1('engine-off-factor1'), 20000, 1);
+bench('engine-on (3000 steps)', factor1('engine-on'), 3000, 1);
 longRun(1_000_000);
 
 /** Whole osk-sim processes: the 731-step reference case, and the time to an input error. */

@@ -6,7 +6,7 @@
 import { Model, NO_BOUNDARY, STEP_AGAIN, STEP_OK, type ModelDescriptor } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import { nasaAtmosphere } from '../../physics/atmosphere.js';
-import { javaPow } from '../../physics/java-pow.js';
+import { javaPow, javaPowInt } from '../../physics/java-pow.js';
 
 /** OSK's GLoad.load(): a constant 9.81 m/s². */
 const G_LOAD = 9.81;
@@ -28,11 +28,11 @@ const NEWTON_MAX_ITER = 100;
 /** Characteristic velocity [m/s] of the mixture (CEA fit for ~20 bar chamber pressure). */
 function characteristicVelocity(of: number): number {
   return (
-    -0.1481 * javaPow(of, 6) +
-    4.3126 * javaPow(of, 5) -
-    50.87 * javaPow(of, 4) +
-    309.5 * javaPow(of, 3) -
-    1011.1 * javaPow(of, 2) +
+    -0.1481 * javaPowInt(of, 6) +
+    4.3126 * javaPowInt(of, 5) -
+    50.87 * javaPowInt(of, 4) +
+    309.5 * javaPowInt(of, 3) -
+    1011.1 * javaPowInt(of, 2) +
     1549.9 * of +
     880.12
   );
@@ -41,29 +41,31 @@ function characteristicVelocity(of: number): number {
 /** Isentropic exponent of the combustion gas. */
 function isentropicExponent(of: number): number {
   return (
-    -7e-7 * javaPow(of, 6) -
-    0.0001 * javaPow(of, 5) +
-    0.0034 * javaPow(of, 4) -
-    0.0324 * javaPow(of, 3) +
-    0.1493 * javaPow(of, 2) -
+    -7e-7 * javaPowInt(of, 6) -
+    0.0001 * javaPowInt(of, 5) +
+    0.0034 * javaPowInt(of, 4) -
+    0.0324 * javaPowInt(of, 3) +
+    0.1493 * javaPowInt(of, 2) -
     0.3251 * of +
     1.5081
   );
 }
 
 /**
- * dF/dx of the area-ratio residual F(x) = ε/t1 − x^(−1/κ)·(1 − x^((κ−1)/κ))^(−1/2).
+ * The area-ratio residual F(x) = ε/t1 − x^(−1/κ)·(1 − x^((κ−1)/κ))^(−1/2) and its slope dF/dx,
+ * each power evaluated once (the same values the formula computes twice).
  * OSK 3.7 quirk: the constant ε/t1 is added to the derivative (it should vanish). It is small
  * against the true slope at the reference's operating point, so Newton still converges.
  */
-function areaRatioResidualSlope(x: number, k: number, spuriousTerm: number): number {
-  const u = 1 - javaPow(x, (k - 1) / k);
-  const first = (-1 / k) * javaPow(x, -1 - 1 / k) * javaPow(u, -0.5);
-  return (
-    spuriousTerm -
-    first +
-    javaPow(x, -1 / k) * (-((k - 1) / (2 * k)) * javaPow(x, (k - 1) / k - 1) * javaPow(u, -1.5))
-  );
+function areaRatioNewtonStep(x: number, k: number, epsOverT1: number): number {
+  const xPowA = javaPow(x, (k - 1) / k);
+  const xPowB = javaPow(x, -1 / k);
+  const u = 1 - xPowA;
+  const uPowHalf = javaPow(u, -0.5);
+  const f = epsOverT1 - xPowB * uPowHalf;
+  const first = (-1 / k) * javaPow(x, -1 - 1 / k) * uPowHalf;
+  const slope = epsOverT1 - first + xPowB * (-((k - 1) / (2 * k)) * javaPow(x, (k - 1) / k - 1) * javaPow(u, -1.5));
+  return x - f / slope;
 }
 
 export class Engine extends Model {
@@ -214,15 +216,14 @@ export class Engine extends Model {
   newton(k: number, areaRatio: number, pc: number): number {
     // t1 is constant; OSK evaluates it inside the loop with the same result.
     const t1 = javaPow(2 / (k + 1), 1 / (k - 1)) * javaPow((k + 1) / (k - 1), -0.5);
-    const spuriousTerm = areaRatio / t1;
+    const epsOverT1 = areaRatio / t1;
     let x = NEWTON_START_PE / pc;
     let prev = 0.0;
     let i = 0;
     while (Math.abs(prev - x) > NEWTON_TOLERANCE || i === 0) {
       i += 1;
       prev = x;
-      const f = areaRatio / t1 - javaPow(prev, -1 / k) * javaPow(1 - javaPow(prev, (k - 1) / k), -0.5);
-      x = prev - f / areaRatioResidualSlope(prev, k, spuriousTerm);
+      x = areaRatioNewtonStep(prev, k, epsOverT1);
       if (i >= NEWTON_MAX_ITER || x < 0.0) {
         x = NEWTON_FALLBACK_PE / pc;
         this.ctx.log.debug('Engine: Iteration for nozzle exit pressure, no solution found', this.name);
