@@ -2,9 +2,10 @@
  * Math.pow as the Java reference computes it, as closely as cheaply possible. HotSpot's
  * Math.pow (the Intel libm intrinsic) is within about half an ulp, while V8's Math.pow is one
  * ulp off for about 8% of inputs, enough to change the Engine's exit pressure in the last digit.
- * `javaPow` evaluates exp(y·ln x) in double-double arithmetic (~100 bits) and rounds once; on
+ * `javaPow` evaluates exp(y·ln x) in double-double arithmetic (about 75 bits) and rounds once; on
  * 200 000 sampled inputs it equals Java 17's Math.pow in 99.95% of cases (V8's Math.pow: 92%).
- * About 2 µs a call, so keep it to the places where the reference numbers depend on it.
+ * About 0.2 µs a call (V8 Math.pow: ~0.03 µs), so keep it to the places where the reference
+ * numbers depend on it.
  */
 
 // ln 2 in three parts; the first two have 40 significant bits, so k·part is exact for |k| < 2^13.
@@ -64,8 +65,8 @@ function ddAdd(ah: number, al: number, bh: number, bl: number): void {
   R[1] = l - (R[0] - h);
 }
 
-/** R = exp(ah + al) for |ah| ≤ MAX_EXP_ARG. */
-function ddExp(ah: number, al: number): void {
+/** R = exp(ah + al) for |ah| ≤ MAX_EXP_ARG, by Taylor series and squarings (slow; builds the table). */
+function ddExpSeries(ah: number, al: number): void {
   const k = Math.round(ah * INV_LN2);
   // r = a − k·ln2: the first subtraction is exact (Sterbenz), the rest is double-double.
   twoSum(ah - k * LN2_A, -k * LN2_B);
@@ -102,6 +103,49 @@ function ddExp(ah: number, al: number): void {
   }
   ddAdd(1, 0, eh, el);
   const p = Math.pow(2, k); // exact for integer k
+  R[0] *= p;
+  R[1] *= p;
+}
+
+/** exp is reduced by multiples of ln2/EXP_TABLE_SIZE; 2^(j/EXP_TABLE_SIZE) comes from a table. */
+const EXP_TABLE_SIZE = 64;
+// ln2/64 in three parts; the first two have at most 32 significant bits, so k·part is exact
+// for every |k| < 2^20 that a finite result needs.
+const LN2_64_A = Math.round((LN2_A / EXP_TABLE_SIZE) * 2 ** 37) / 2 ** 37;
+const LN2_64_REST = (LN2_A / EXP_TABLE_SIZE - LN2_64_A) + LN2_B / EXP_TABLE_SIZE;
+const LN2_64_B = Math.round(LN2_64_REST * 2 ** 69) / 2 ** 69;
+const LN2_64_C = LN2_64_REST - LN2_64_B + LN2_C / EXP_TABLE_SIZE;
+const EXP_HI = new Float64Array(EXP_TABLE_SIZE);
+const EXP_LO = new Float64Array(EXP_TABLE_SIZE);
+for (let j = 0; j < EXP_TABLE_SIZE; j++) {
+  ddExpSeries((j * LN2_A) / EXP_TABLE_SIZE, (j * LN2_B) / EXP_TABLE_SIZE + (j * LN2_C) / EXP_TABLE_SIZE);
+  EXP_HI[j] = R[0];
+  EXP_LO[j] = R[1];
+}
+
+/**
+ * R = exp(ah + al) for |ah| ≤ MAX_EXP_ARG: exp(z) = 2^(k/64)·exp(r) with |r| ≤ ln2/128, the
+ * power of two from the table, exp(r) − 1 = r + r²/2 (double-double) + r³·(…) (double). About
+ * 2^-75 relative, far inside what the final rounding needs.
+ */
+function ddExp(ah: number, al: number): void {
+  const k = Math.round(ah * (EXP_TABLE_SIZE * INV_LN2));
+  twoSum(ah - k * LN2_64_A, -k * LN2_64_B);
+  const r0 = R[0];
+  const r1 = R[1] + (al - k * LN2_64_C);
+  const rh = r0 + r1;
+  const rl = r1 - (rh - r0);
+  twoProd(rh, rh);
+  const sqh = R[0] * 0.5;
+  const sql = (R[1] + 2 * rh * rl) * 0.5;
+  const tail = rh * rh * rh * (1 / 6 + rh * (1 / 24 + rh * (1 / 120 + rh * (1 / 720 + rh * (1 / 5040)))));
+  ddAdd(rh, rl, sqh, sql + tail);
+  const j = k & (EXP_TABLE_SIZE - 1);
+  const th = EXP_HI[j]!;
+  const tl = EXP_LO[j]!;
+  ddMul(th, tl, R[0], R[1]);
+  ddAdd(th, tl, R[0], R[1]);
+  const p = Math.pow(2, (k - j) / EXP_TABLE_SIZE); // exact for integer powers
   R[0] *= p;
   R[1] *= p;
 }
