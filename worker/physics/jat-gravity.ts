@@ -6,9 +6,18 @@
 import type { Mat3 } from './mat3.js';
 import type { GrvFile } from './grv-file.js';
 
-/** MathUtils.factorial: n·(n−1)·…·1 by recursion, so the product runs upward from 1. */
+/**
+ * MathUtils.factorial: n·(n−1)·…·1 by recursion, so the product runs upward from 1; a table of
+ * the same products (n! overflows past 170).
+ */
+const FACTORIALS: readonly number[] = (() => {
+  const f = [1.0, 1.0];
+  for (let n = 2; n <= 170; n++) f.push(n * f[n - 1]!);
+  return f;
+})();
+
 function factorial(n: number): number {
-  return n === 0 || n === 1 ? 1.0 : n * factorial(n - 1);
+  return n < FACTORIALS.length ? FACTORIALS[n]! : Infinity;
 }
 
 /** JAT's de-normalisation factor √((2 − δ_m0)(2n + 1)(n − m)!/(n + m)!). */
