@@ -281,7 +281,7 @@ describe('the run state machine', () => {
       resume: ['[RESUME] Command successful: "resume".', 'RUNNING', true],
     },
     FINISHED: {
-      run: ['[RUN] The simulation is already running!', 'FINISHED', false],
+      run: ['[RUN] The simulation has finished; load the input again for a new run.', 'FINISHED', false],
       stop: ['[STOP] The simulation is not running and can therefore not be stopped!', 'FINISHED', false],
       pause: ['[PAUSE] The simulation is not running and can therefore not be paused!', 'FINISHED', false],
       resume: ['[RESUME] The simulation is not paused and can therefore not be resumed!', 'FINISHED', false],

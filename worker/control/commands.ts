@@ -72,6 +72,7 @@ export class CommandEngine implements CommandExecutor {
   }
 
   private run(t: readonly string[]): CommandReply {
+    if (this.sim.state === 'FINISHED') return fail(t, 'The simulation has finished; load the input again for a new run.');
     if (this.sim.state !== 'NOT_RUNNING') return fail(t, 'The simulation is already running!');
     this.control.run();
     const error = this.control.status.error;
