@@ -51,7 +51,9 @@ export class GroundTrackPanel implements Panel {
     this.canvas.style.width = `${width}px`;
     this.canvas.style.height = `${height}px`;
     const w = Math.min(width - MARGIN.left - MARGIN.right, 2 * (height - MARGIN.top - MARGIN.bottom));
-    this.box = { x: MARGIN.left + (width - MARGIN.left - MARGIN.right - w) / 2, y: MARGIN.top, w, h: w / 2 };
+    // Centred both ways: the panel is rarely 2:1.
+    const y = MARGIN.top + Math.max(0, (height - MARGIN.top - MARGIN.bottom - w / 2) / 2);
+    this.box = { x: MARGIN.left + (width - MARGIN.left - MARGIN.right - w) / 2, y, w, h: w / 2 };
     this.drawMap();
     this.drawnVersion = -1;
     this.drawnRows = 0;
