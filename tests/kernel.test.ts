@@ -166,6 +166,11 @@ describe('provider/subscriber table', () => {
     expect([get('Z_Sub', 'seenCount'), get('Z_Sub', 'seenVec0')]).toEqual([1, 2]);
   });
 
+  it('rejects an entry whose provider and subscriber arrays differ in length', () => {
+    const bad = ps.replace('<subscriber model="Z_Sub" variable="inVec"/>', '<subscriber model="Z_Sub" variable="inVec3"/>');
+    expect(() => load(system(models, bad))).toThrow(/test\.xml:\d+: entry "e2": provider array has length 2, subscriber array 3/);
+  });
+
   it('rejects an entry whose provider and subscriber types differ', () => {
     const bad = ps.replace('<provider model="P" variable="vec"/>', '<provider model="P" variable="count"/>');
     expect(() => load(system(models, bad))).toThrow(/test\.xml:\d+: entry "e2": provider P\.count is double, subscriber A_Sub\.inVec is double\[\]/);

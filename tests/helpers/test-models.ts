@@ -89,12 +89,14 @@ export class Subscriber extends Model {
     variables: {
       inCount: { type: 'double', access: 'manipulatable' },
       inVec: { type: 'double[]', access: 'manipulatable', length: 2 },
+      inVec3: { type: 'double[]', access: 'manipulatable', length: 3 },
       seenCount: { type: 'double', access: 'readable' },
       seenVec0: { type: 'double', access: 'readable' },
     },
   });
   inCount = 0;
   inVec = [0, 0];
+  inVec3 = [0, 0, 0];
   seenCount = 0;
   seenVec0 = 0;
   override timeStep(): number {
