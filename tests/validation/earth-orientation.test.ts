@@ -22,9 +22,8 @@ describe('the references agree with each other', () => {
 
 describe("corrected's Earth orientation vs astronomy-engine (2010-03 and 2026-12)", () => {
   const f = orientationFigures();
-  // Open finding (docs/validation.md): the ECEF rotation uses GMST, not GAST (no equation of the equinoxes).
-  it.fails('E2 structure ECEF position within 100 m (Zeile: one-term nutation, ~1.5″ at 7000 km)', () => expect(f.pos).toBeLessThan(100));
-  it.fails('E3 structure ECEF velocity within 0.1 m/s', () => expect(f.vel).toBeLessThan(0.1));
+  it('E2 structure ECEF position within 100 m (Zeile: one-term nutation, ~1.5″ at 7000 km)', () => expect(f.pos).toBeLessThan(100));
+  it('E3 structure ECEF velocity within 0.1 m/s', () => expect(f.vel).toBeLessThan(0.1));
   it('E4 structure lat/lon within 1e-9 rad and altitude within 1 cm of its own ECEF (WGS-84)', () => {
     expect(f.lat).toBeLessThan(1e-9);
     expect(f.lon).toBeLessThan(1e-9);

@@ -8,13 +8,11 @@ import { burnFigures, coastDayFigures } from './checks/system.js';
 
 describe('the default burn (engine-on, 600 s)', () => {
   const f = burnFigures(600);
-  // Open findings (docs/validation.md): the tank's contents fall one ignition step's flow (15 kg)
-  // more than its outflow, so the on-board mass and Δv disagree.
-  it.fails('B1 Tsiolkovsky: Δv from the thrust acceleration equals Σ Isp·g0·ln(m_before/m_after) within 0.5 %', () => {
+  it('B1 Tsiolkovsky: Δv from the thrust acceleration equals Σ Isp·g0·ln(m_before/m_after) within 0.5 %', () => {
     expect(f.dvThrust).toBeGreaterThan(100);
     expect(Math.abs(f.dvThrust / f.dvTsiolkovsky - 1)).toBeLessThan(5e-3);
   });
-  it.fails('B2 propellant leaving the tank = mass through the engine = mass lost by the structure, within 0.1 %', () => {
+  it('B2 propellant leaving the tank = mass through the engine = mass lost by the structure, within 0.1 %', () => {
     expect(f.structureMass).toBeGreaterThan(100);
     expect(Math.abs(f.tankMass / f.engineMass - 1)).toBeLessThan(1e-3);
     expect(Math.abs(f.structureMass / f.engineMass - 1)).toBeLessThan(1e-3);

@@ -121,6 +121,8 @@ export abstract class Model {
 
   /** Runs once after the model's XML variables are set (and again on `call <model> init`). */
   init(): void {}
+  /** Runs once when the run starts, before the initial boundary iteration: all models are built and initialised. */
+  start(): void {}
   timeStep(_time: number, _dt: number): number {
     return STEP_OK;
   }

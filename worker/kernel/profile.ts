@@ -21,6 +21,12 @@ export interface Quirks {
   readonly firstRowAtUnixEpoch: boolean;
   /** Table: logOutput start/end are read but ignored (every step is written). */
   readonly logOutputWindowIgnored: boolean;
+  /**
+   * Kernel and ScStructure: nothing is passed on before the first step — subscribers see their own
+   * initial values in step 1 (the structure flies it without the engine's thrust while the tank
+   * already delivers the ignition flow), and the structure's outputs are unset in the first row.
+   */
+  readonly firstStepFromUnsetState: boolean;
   /** DEqSys: the error norm keeps only positive differences (Norm.NORM decrements negatives). */
   readonly normIgnoresNegative: boolean;
   /** TankT1: DEqSys may call the derivatives at most 4 times (IFMAX): one England step per time step. */
@@ -57,6 +63,8 @@ export interface Quirks {
   readonly thrustAlongDisplacement: boolean;
   /** ScStructure: the end-of-step state goes to ECEF with the start-of-step time. */
   readonly ecefFromStartOfStepTime: boolean;
+  /** ScStructure: ECI→ECEF turns by GMST after the nutation matrix (no equation of the equinoxes). */
+  readonly ecefByMeanSiderealTime: boolean;
   /** ScStructure: TT − TAI written 32.194 s, and GPS − UTC fixed at 15 s. */
   readonly ttMinusTaiTypo: boolean;
   /** ScStructure: Bowring's first eccentricity cut to 0.08181919. */
@@ -77,6 +85,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   fixedAccuracy: true,
   firstRowAtUnixEpoch: true,
   logOutputWindowIgnored: true,
+  firstStepFromUnsetState: true,
   normIgnoresNegative: true,
   tankIntegratorFourCalls: true,
   truncatedPi: true,
@@ -95,6 +104,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   structureMassConstant: true,
   thrustAlongDisplacement: true,
   ecefFromStartOfStepTime: true,
+  ecefByMeanSiderealTime: true,
   ttMinusTaiTypo: true,
   truncatedEccentricity: true,
   gravityClockFromWallClock: true,

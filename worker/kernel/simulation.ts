@@ -197,6 +197,9 @@ export class Simulation implements SimulationApi {
     this.simTime = this.system.time.getSimulatedMissionTimeAsDouble();
     this.log.info('Starting simulation...', 'SimKernel');
     this.table.writeHeader();
+    for (const m of this.system.models) m.start();
+    // `quirks.firstStepFromUnsetState`: OSK 3.7 first copies the provider/subscriber table after step 1.
+    if (!this.profile.quirks.firstStepFromUnsetState) this.system.providerSubscriber.calc();
     this.log.info('Initial system boundary condition iteration...', 'SimKernel');
     let converged = false;
     try {

@@ -61,10 +61,23 @@ export interface ZeileTimes {
   readonly gmst: number;
 }
 
+export interface ZeileOptions {
+  /** TT − TAI [s]; OSK 3.7 writes 32.194. */
+  readonly ttMinusTai?: number;
+  /** The π of the degree and arcsecond conversions; OSK 3.7 uses 3.14159265. */
+  readonly pi?: number;
+  /**
+   * Turn the true equator of date by the apparent sidereal time GAST = GMST + Δψ·cos ε (the
+   * equation of the equinoxes) instead of by GMST, which OSK 3.7 applies after its nutation
+   * matrix (up to 17″ of Earth rotation, ~500 m at 7000 km).
+   */
+  readonly apparent?: boolean;
+}
+
 /**
  * Converts an ECI state to ECEF. `jd2000` is days since 2000-01-01T00:00 UTC, `ut1MinusUtc` in s,
  * `leapSeconds` the GPS−UTC leap count (OSK passes 0.0 and 15). Writes rEcef and vEcef.
- * `ttMinusTai` and `pi` default to OSK 3.7's 32.194 s and 3.14159265.
+ * Without options it is OSK 3.7's conversion.
  */
 export function zeileEciToEcef(
   jd2000: number,
@@ -74,20 +87,11 @@ export function zeileEciToEcef(
   vEci: ArrayLike<number>,
   rEcef: number[],
   vEcef: number[],
-  ttMinusTai = ZEILE_TT_MINUS_TAI,
-  pi = ZEILE_PI,
+  options: ZeileOptions = {},
 ): ZeileTimes {
+  const { ttMinusTai = ZEILE_TT_MINUS_TAI, pi = ZEILE_PI, apparent = false } = options;
   const jd2000Ut1 = jd2000 + ut1MinusUtc / SECONDS_PER_DAY - 0.5;
   const jd2000Tt = jd2000 + (leapSeconds + ttMinusTai + TAI_MINUS_GPS) / SECONDS_PER_DAY - 0.5;
-
-  const gmst = zeileGmst(jd2000Ut1);
-  const cg = Math.cos(gmst);
-  const sg = Math.sin(gmst);
-  const theta: Mat3 = [
-    [cg, sg, 0],
-    [-sg, cg, 0],
-    [0, 0, 1],
-  ];
 
   // Precession (IAU 1976), angles in arcsec then rad.
   const t = jd2000Tt / 36525;
@@ -127,6 +131,16 @@ export function zeileEciToEcef(
     [cdp, -ce * sdp, -se * sdp],
     [ced * sdp, ce * ced * cdp + se * sed, se * ced * cdp - ce * sed],
     [sed * sdp, ce * sed * cdp - se * ced, se * sed * cdp + ce * ced],
+  ];
+
+  const gmst = zeileGmst(jd2000Ut1);
+  const earthAngle = apparent ? gmst + dp * ce : gmst;
+  const cg = Math.cos(earthAngle);
+  const sg = Math.sin(earthAngle);
+  const theta: Mat3 = [
+    [cg, sg, 0],
+    [-sg, cg, 0],
+    [0, 0, 1],
   ];
 
   const u = zeileMatMul(zeileMatMul(theta, n), p);

@@ -68,8 +68,16 @@ export function burnFigures(seconds = 600) {
   let tankMass = 0;
   let ispMassWeighted = 0;
   const samples: BurnSample[] = [];
+  // The kernel's step is explicit: the flows solved at a row's time (the first at t = 0, the
+  // ignition flow) are what the tank delivers and the engine burns over the next step, so the
+  // masses sum the flow at the start of each step, paired with the Isp of the step it feeds.
+  const flows = () => ({
+    engine: num(sim, '20_Engine', 'mfin0') + num(sim, '20_Engine', 'mfin1'),
+    tank: num(sim, '17_Tank', 'mfoutFuel') + num(sim, '17_Tank', 'mfoutOxidizer'),
+  });
   for (let i = 0; i < Math.round(seconds / dt); i++) {
     const g0 = gravityEci(r, t);
+    const { engine: engineFlow, tank: tankFlow } = flows();
     sim.step();
     const r1 = vec(sim, '22_Structure', 'scPositionECI');
     const v1 = vec(sim, '22_Structure', 'scVelocityECI');
@@ -80,8 +88,6 @@ export function burnFigures(seconds = 600) {
     const m1 = num(sim, '22_Structure', 'totalMass');
     const isp = num(sim, '20_Engine', 'ISP');
     const thrust = num(sim, '20_Engine', 'thrust');
-    const engineFlow = num(sim, '20_Engine', 'mfin0') + num(sim, '20_Engine', 'mfin1');
-    const tankFlow = num(sim, '17_Tank', 'mfoutFuel') + num(sim, '17_Tank', 'mfoutOxidizer');
     if (m1 < mass && thrust > 0) dvTsiolkovsky += isp * G0 * Math.log(mass / m1);
     ispMassWeighted += isp * engineFlow * dt;
     engineMass += engineFlow * dt;

@@ -126,6 +126,8 @@ export class ScStructure extends defineModel({
   private massHolders: readonly MassOnBoard[] | undefined;
   /** On-board mass at the previous step [kg] (its rate makes the mass fall within a step). */
   private previousTotalMass = NaN;
+  /** On-board mass at the start of the step being integrated [kg]. */
+  private stepStartMass = NaN;
   private readonly displacement = [0, 0, 0];
   private readonly unitR = [0, 0, 0];
   private readonly xBody = [0, 0, 0];
@@ -140,6 +142,7 @@ export class ScStructure extends defineModel({
     this.thrustVecECI.fill(0);
     this.totalMass = this.scMass;
     this.previousTotalMass = NaN;
+    this.stepStartMass = NaN;
     for (let i = 0; i < 3; i++) {
       this.scPositionECI_prev[i] = this.scPositionECI[i]!;
       this.scVelocityECI_prev[i] = this.scVelocityECI[i]!;
@@ -190,34 +193,49 @@ export class ScStructure extends defineModel({
 
     // OSK 3.7 (`quirks.ecefFromStartOfStepTime`): the end-of-step state is rotated with the
     // start-of-step time.
-    const jd2000 = q.ecefFromStartOfStepTime ? this.mjdMissionTime : this.mjdMissionTime + dt / SECONDS_PER_DAY;
-    if (q.ttMinusTaiTypo) {
-      zeileEciToEcef(jd2000, UT1_MINUS_UTC, OSK37_GPS_MINUS_UTC, r, v, this.scPositionECEF, this.scVelocityECEF, undefined, q.truncatedPi ? undefined : Math.PI);
-    } else {
-      const gpsMinusUtc = taiMinusUtc(MJD_2000 + jd2000, q.leapSecondTable1999) - TAI_MINUS_GPS;
-      zeileEciToEcef(jd2000, UT1_MINUS_UTC, gpsMinusUtc, r, v, this.scPositionECEF, this.scVelocityECEF, TT_MINUS_TAI, q.truncatedPi ? undefined : Math.PI);
-    }
-    this.publishState();
+    this.publishState(q.ecefFromStartOfStepTime ? this.mjdMissionTime : this.mjdMissionTime + dt / SECONDS_PER_DAY);
     this.updateAttitude();
     return STEP_OK;
   }
 
+  /** Under `corrected` (`quirks.firstStepFromUnsetState`) the first row shows the starting mass, position and attitude. */
+  override start(): void {
+    if (this.ctx.quirks.firstStepFromUnsetState) return;
+    this.updateMass(0);
+    this.publishState(this.missionDaysSince2000());
+    this.updateAttitude();
+  }
+
+  /** The state in ECEF at `jd2000` (days since 2000-01-01T00:00 UTC), by Zeile's conversion. */
+  private toEcef(jd2000: number): void {
+    const q = this.ctx.quirks;
+    const pi = q.truncatedPi ? undefined : Math.PI;
+    const apparent = !q.ecefByMeanSiderealTime;
+    const gpsMinusUtc = q.ttMinusTaiTypo ? OSK37_GPS_MINUS_UTC : taiMinusUtc(MJD_2000 + jd2000, q.leapSecondTable1999) - TAI_MINUS_GPS;
+    const options = q.ttMinusTaiTypo ? { pi, apparent } : { ttMinusTai: TT_MINUS_TAI, pi, apparent };
+    zeileEciToEcef(jd2000, UT1_MINUS_UTC, gpsMinusUtc, this.scPositionECI, this.scVelocityECI, this.scPositionECEF, this.scVelocityECEF, options);
+  }
+
   /**
-   * totalMass for this step, and its rate [kg/s] from the last step: under `corrected` the dry
-   * mass (scMass) plus what every MassOnBoard model (bottles, tank) holds now.
+   * totalMass at the end of this step, and its rate [kg/s] over the step: under `corrected` the
+   * dry mass (scMass) plus what every MassOnBoard model (bottles, tank) holds now. The tank and
+   * bottles have already taken this step (their names sort first), so the step starts from the
+   * mass of the last call (`stepStartMass`).
    */
   private updateMass(dt: number): number {
     if (this.ctx.quirks.structureMassConstant) {
       this.totalMass = this.scMass;
+      this.stepStartMass = this.scMass;
       return 0;
     }
     this.massHolders ??= this.ctx.models.filter(isMassOnBoard);
     let m = this.scMass;
     for (const h of this.massHolders) m += h.massOnBoard();
-    const rate = Number.isNaN(this.previousTotalMass) ? 0 : (m - this.previousTotalMass) / dt;
+    const known = !Number.isNaN(this.previousTotalMass) && dt > 0;
+    this.stepStartMass = known ? this.previousTotalMass : m;
     this.previousTotalMass = m;
     this.totalMass = m;
-    return rate;
+    return known ? (m - this.stepStartMass) / dt : 0;
   }
 
   /**
@@ -260,7 +278,7 @@ export class ScStructure extends defineModel({
     const r = this.scPositionECI;
     const v = this.scVelocityECI;
     const { stageR: sr, stageV: sv, kr, kv } = this;
-    const m0 = this.totalMass;
+    const m0 = this.stepStartMass;
     const fractions = [0, 0.5, 0.5, 1];
     for (let s = 0; s < 4; s++) {
       const h = fractions[s]! * dt;
@@ -277,7 +295,8 @@ export class ScStructure extends defineModel({
     }
   }
 
-  private publishState(): void {
+  private publishState(jd2000: number): void {
+    this.toEcef(jd2000);
     const r = this.scPositionECI;
     const v = this.scVelocityECI;
     const re = this.scPositionECEF;
