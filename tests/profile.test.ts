@@ -63,6 +63,8 @@ const FLIPS: Partial<Record<QuirkName, FlipCase>> = {
   firstRowAtUnixEpoch: { ...ENGINE_ON, steps: 1 },
   // logOutput end="250.0": past it only osk-3.7 writes rows.
   logOutputWindowIgnored: { ...ENGINE_ON, steps: 130 },
+  // Ignition demand of 0.3 kg/s fuel: O/F 15 in the first step.
+  engineFitsUnbounded: { ...ENGINE_ON, steps: 2, sets: ['20_Engine.ingnitionFuelFlow=0.3'] },
   engineOffPlaceholderThrust: { base: 'osk-3.7', fixture: 'engine-off-2012', steps: 3 },
   // The fit in question covers 11–25 km; the engine fires there at the first step.
   atmosphereStratosphere2256: { ...ENGINE_ON, steps: 1, sets: ['20_Engine.alt=20000'] },

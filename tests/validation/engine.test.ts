@@ -7,6 +7,8 @@ import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { NOMINAL_FUEL, NOMINAL_OX, ceaGap, engineAt, throttling } from './checks/engine.js';
 import { dataPath } from './reference/data.js';
+import { SimLog, type LogMessage } from '../../worker/kernel/log.js';
+import { OF_FIT_RANGE } from '../../worker/models/rocketpropulsion/engine.js';
 
 const rel = (a: number, b: number) => Math.abs(a / b - 1);
 
@@ -23,12 +25,26 @@ describe('manual §11.12.2.1: c* during throttling', () => {
     for (let i = 1; i < run.length; i++) expect(run[i]!.cstar).toBeLessThan(run[i - 1]!.cstar);
     expect(run[run.length - 1]!.cstar).toBeLessThan(0.9 * run[0]!.cstar);
   });
-  // Open finding (docs/validation.md): the c* fit is used outside its O/F range.
-  it.fails('N2 while the fuel is throttled to 10 % (O/F up to 15) c* and the thrust stay positive', () => {
+  it('N2 while the fuel is throttled to 10 % (O/F up to 15) c* and the thrust stay positive', () => {
     for (const p of throttling(true)) {
       expect(p.cstar, `c* at ${p.level * 100} % fuel, O/F ${p.of.toFixed(2)}`).toBeGreaterThan(0);
       expect(p.thrust, `thrust at ${p.level * 100} % fuel`).toBeGreaterThan(0);
     }
+  });
+  it('N2 beyond the fits\' O/F range (0.5–4) c* keeps falling as a diluted mixture; one warning names the engine and OF', () => {
+    const log = new SimLog('warn');
+    const seen: LogMessage[] = [];
+    log.addSink((m) => seen.push(m));
+    const run = throttling(true, log);
+    const edge = run.find((p) => p.of > OF_FIT_RANGE[1])!;
+    const last = run[run.length - 1]!;
+    // O/F 15.17 at 10 % fuel: c*(4)·√(5/16.17).
+    expect(last.of).toBeCloseTo(15.17, 2);
+    expect(rel(last.cstar, 1496.9 * Math.sqrt(5 / (1 + last.of)))).toBeLessThan(1e-4);
+    expect(last.k).toBe(edge.k);
+    expect(seen).toHaveLength(1);
+    expect(seen[0]!.source).toBe('20_Engine');
+    expect(seen[0]!.text).toMatch(/mixture ratio OF outside .*0\.5–4/);
   });
 });
 

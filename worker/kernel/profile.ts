@@ -53,6 +53,8 @@ export interface Quirks {
   readonly engineOffPlaceholderThrust: boolean;
   /** Engine: a spurious ε/t1 term in the Newton derivative of the exit-pressure iteration. */
   readonly engineNewtonSpuriousTerm: boolean;
+  /** Engine: the c* and κ polynomials evaluated at any O/F, far outside the range they were fitted over. */
+  readonly engineFitsUnbounded: boolean;
   /** Engine atmosphere: lower-stratosphere pressure constant 22.56 kPa (NASA's model has 22.65). */
   readonly atmosphereStratosphere2256: boolean;
   /** ScStructure: the "RK4" is semi-implicit Euler with gravity held over the step. */
@@ -99,6 +101,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   controllerRamp500s: true,
   engineOffPlaceholderThrust: true,
   engineNewtonSpuriousTerm: true,
+  engineFitsUnbounded: true,
   atmosphereStratosphere2256: true,
   structureSemiImplicitEuler: true,
   structureMassConstant: true,

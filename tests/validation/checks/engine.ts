@@ -6,14 +6,15 @@
 import { FluidPort } from '../../../worker/kernel/ports.js';
 import { Engine } from '../../../worker/models/rocketpropulsion/engine.js';
 import { correctedContext } from '../reference/context.js';
+import type { SimLog } from '../../../worker/kernel/log.js';
 
 export const NOMINAL_FUEL = 2.995;
 export const NOMINAL_OX = 4.544;
 /** Chamber pressure of the engine-on burn's first steps [Pa] (the mean of the two inlet pressures). */
 export const NOMINAL_PC = 17.4961e5;
 
-export function engineAt(fuel: number, ox: number, altitude: number, pc = NOMINAL_PC) {
-  const engine = Object.assign(new Engine('20_Engine', correctedContext()), {
+export function engineAt(fuel: number, ox: number, altitude: number, pc = NOMINAL_PC, log?: SimLog) {
+  const engine = Object.assign(new Engine('20_Engine', correctedContext(log)), {
     inputPortFuel: new FluidPort('fuel', 'PureLiquidPort'),
     inputPortOxidizer: new FluidPort('ox', 'PureLiquidPort'),
   });
@@ -26,10 +27,10 @@ export function engineAt(fuel: number, ox: number, altitude: number, pc = NOMINA
 }
 
 /** Throttling from 100 % to 10 %: both flows (constant O/F) or the fuel alone (manual Figs. 10, 11). */
-export function throttling(fuelOnly: boolean) {
+export function throttling(fuelOnly: boolean, log?: SimLog) {
   return Array.from({ length: 10 }, (_, i) => {
     const s = 1 - 0.1 * i;
-    return { level: s, ...engineAt(NOMINAL_FUEL * s, fuelOnly ? NOMINAL_OX : NOMINAL_OX * s, 600e3) };
+    return { level: s, ...engineAt(NOMINAL_FUEL * s, fuelOnly ? NOMINAL_OX : NOMINAL_OX * s, 600e3, NOMINAL_PC, log) };
   });
 }
 

@@ -4,6 +4,6 @@ import type { ModelContext } from '../../../worker/kernel/model.js';
 import { CORRECTED_PROFILE } from '../../../worker/kernel/profile.js';
 import { TimeHandler } from '../../../worker/kernel/time-handler.js';
 
-export function correctedContext(): ModelContext {
-  return { time: new TimeHandler(), log: new SimLog('error'), epsrel: 0.05, epsabs: 0.05, quirks: CORRECTED_PROFILE.quirks, models: [] };
+export function correctedContext(log = new SimLog('error')): ModelContext {
+  return { time: new TimeHandler(), log, epsrel: 0.05, epsabs: 0.05, quirks: CORRECTED_PROFILE.quirks, models: [] };
 }

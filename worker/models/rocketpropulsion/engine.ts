@@ -40,6 +40,26 @@ function characteristicVelocity(of: number): number {
   );
 }
 
+/**
+ * O/F range of the c* and κ fits (Java Engine: "valid for chamber pressures of approx. 20 bar"; no
+ * O/F range is given). Here the c* sextic has its one maximum (O/F 1.5) and falls on both sides,
+ * and κ stays within 1.24–1.38; past O/F 4 κ climbs above 1.4 (by 5.5, not a combustion gas)
+ * and the sextic plunges (−162 km/s at O/F 15).
+ */
+export const OF_FIT_RANGE: readonly [number, number] = [0.5, 4.0];
+
+/**
+ * c* and κ outside the fits' range (`quirks.engineFitsUnbounded` off): κ held at the range edge,
+ * c* scaled from the edge as a mixture whose limiting propellant is diluted by the excess one:
+ * the heat released scales with the limiting propellant's share of the mass, and c* with the
+ * square root of the chamber temperature — 1/(1+O/F) fuel-limited, O/F/(1+O/F) oxidizer-limited.
+ */
+function beyondFitRange(of: number): { cstar: number; k: number } {
+  const edge = of < OF_FIT_RANGE[0] ? OF_FIT_RANGE[0] : OF_FIT_RANGE[1];
+  const share = (x: number) => (of < OF_FIT_RANGE[0] ? x / (1 + x) : 1 / (1 + x));
+  return { cstar: characteristicVelocity(edge) * Math.sqrt(share(of) / share(edge)), k: isentropicExponent(edge) };
+}
+
 /** Isentropic exponent of the combustion gas. */
 function isentropicExponent(of: number): number {
   return (
@@ -151,8 +171,14 @@ export class Engine extends defineModel({
     this.pin0 = this.inputPortFuel.pressure;
     this.pin1 = this.inputPortOxidizer.pressure;
     this.pc = 0.5 * (this.pin0 + this.pin1);
-    this.cstar = characteristicVelocity(this.OF);
-    const k = (this.k = isentropicExponent(this.OF));
+    if (this.ctx.quirks.engineFitsUnbounded || (this.OF >= OF_FIT_RANGE[0] && this.OF <= OF_FIT_RANGE[1])) {
+      this.cstar = characteristicVelocity(this.OF);
+      this.k = isentropicExponent(this.OF);
+    } else {
+      this.ctx.log.warnOnce(`Engine: mixture ratio OF outside the c* and k fits' range ${OF_FIT_RANGE.join('–')}: c* extrapolated as a diluted mixture, k held at the range edge`, this.name);
+      ({ cstar: this.cstar, k: this.k } = beyondFitRange(this.OF));
+    }
+    const k = this.k;
     this.pe = this.newton(k, this.areaRatio, this.pc);
 
     if (this.pe < SUMMERFIELD_RATIO * this.pa) {
