@@ -1,6 +1,6 @@
 /**
  * Tank blowdown mode (manual §11.8.4, never entered by the Java) under `corrected`, in the
- * engine-on burn. Rows T1–T3. Cost: ~2 s (two 300 s runs of the whole stage).
+ * engine-on burn. Rows T1–T3. Cost: ~4 s (four 300 s runs of the whole stage).
  */
 import { describe, expect, it } from 'vitest';
 import { blowdownFigures, closedSupply } from './checks/system.js';
@@ -19,7 +19,35 @@ describe('supply closed: both regulator outlets fixed at 8 bar, below the tank p
     expect(f.heliumChangeInBlowdown).toBeLessThan(1e-9));
 });
 
-describe('supply open: bottles at 40 bar still feed the regulated 18.8 bar', () => {
-  // Open finding (docs/validation.md): a partly used supply ends in NaN (06_Filter.tout).
-  it.fails('T3 the tank stays pressurized (never enters blowdown)', () => expect(blowdownFigures(['00_HPBottle.ptotal=40', '01_HPBottle.ptotal=40']).startTime).toBeNaN());
+/** Both pressurant bottles filled to `bar` only. */
+const bottlesAt = (bar: number) => [`00_HPBottle.ptotal=${bar}`, `01_HPBottle.ptotal=${bar}`];
+/** The tank's regulated pressure [Pa] (12_PReg/15_PReg pcoeff[0]). */
+const REGULATED = 18.8e5;
+
+describe('supply running out: bottles at 40 bar instead of 280', () => {
+  // A regulator cannot raise the pressure it is given: once the bottles have fallen to the set
+  // point the supply closes and the tank must go to blowdown (OSK 3.7 kept "feeding" 18.8 bar
+  // from emptied bottles until the helium state went NaN at step 54).
+  const f = blowdownFigures(bottlesAt(40));
+  it('T3 the bottles feed the regulated 18.8 bar until they have fallen to it (within 2 %), then the tank enters blowdown', () => {
+    expect(f.startTime).toBeGreaterThan(20);
+    expect(f.startTime).toBeLessThan(100);
+    expect(Math.abs(f.supplyAtStart / REGULATED - 1)).toBeLessThan(0.02);
+    expect(f.leftBlowdown).toBe(0);
+  });
+  it('T3 from then on the fuel gas expands as a closed volume, between the isothermal and adiabatic paths', () => {
+    expect(f.expansion).toBeGreaterThan(1.5);
+    expect(f.pressureInside).toBe(true);
+    expect(f.temperatureInside).toBe(true);
+  });
+});
+
+describe.each([2, 5])('bottles at %d bar, below the tank pressure', (bar) => {
+  const f = blowdownFigures(bottlesAt(bar));
+  it('T3 the tank is in blowdown from the first step and the 300 s run ends without NaN', () => {
+    expect(f.startTime).toBe(2);
+    expect(f.closedSteps).toBe(150);
+    expect(f.pressureInside).toBe(true);
+    expect(f.temperatureInside).toBe(true);
+  });
 });

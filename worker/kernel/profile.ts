@@ -43,6 +43,8 @@ export interface Quirks {
   readonly tankFirstWallRateFromZero: boolean;
   /** TankT1: blowdown mode (manual §11.8.4) is never entered; gas pressures always come from the inlets. */
   readonly tankBlowdownNeverEnabled: boolean;
+  /** PRegT1: the outlet pressure follows the polynomial even above the inlet pressure (an emptied bottle still "feeds" the set point). */
+  readonly regulatorAboveInletPressure: boolean;
   /** FluidFlowValve: the pressure drop divides by a fixed 5.0 kg/s instead of referenceMassFlow. */
   readonly valveFixedReferenceFlow: boolean;
   /** FluidFlowValve and Engine: `localtime` gains 0.5 per time step whatever the step size. */
@@ -96,6 +98,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   splitNaNAtZeroDemand: true,
   tankFirstWallRateFromZero: true,
   tankBlowdownNeverEnabled: true,
+  regulatorAboveInletPressure: true,
   valveFixedReferenceFlow: true,
   clockHalfSecondPerStep: true,
   controllerRamp500s: true,

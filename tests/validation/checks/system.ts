@@ -203,6 +203,8 @@ export function blowdownFigures(sets: readonly string[], seconds = 300) {
   const tank = sim.system.models.find((m) => m.name === '17_Tank') as unknown as { BDFLAG: number };
   let start: ReturnType<typeof fuelGas> | undefined;
   let startTime = NaN;
+  /** The pressurant bottle's pressure [Pa] when the tank enters blowdown. */
+  let supplyAtStart = NaN;
   let closed = true;
   let leftBlowdown = 0;
   let heliumChangeInBlowdown = 0;
@@ -220,6 +222,7 @@ export function blowdownFigures(sets: readonly string[], seconds = 300) {
     if (flag === 1 && !start) {
       start = g;
       startTime = i * dt;
+      supplyAtStart = num(sim, '00_HPBottle', 'ptotal');
     }
     if (start && closed && flag === 1 && Math.abs(g.m / start.m - 1) < 1e-9) {
       const ratio = start.v / g.v;
@@ -235,6 +238,7 @@ export function blowdownFigures(sets: readonly string[], seconds = 300) {
   const slack = 1e-9;
   return {
     startTime,
+    supplyAtStart,
     leftBlowdown,
     heliumChangeInBlowdown,
     closedSteps: path.length,

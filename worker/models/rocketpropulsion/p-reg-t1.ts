@@ -57,13 +57,17 @@ export class PRegT1 extends defineModel(
   override iterationStep(): number {
     const fluid = this.readInlet();
     const c = this.pcoeff;
+    const open = !this.ctx.quirks.regulatorAboveInletPressure;
     if (this.mfin <= MIN_FLOW) {
-      // OSK 3.7 behaviour, kept in both profiles: without flow the outlet shows only the constant term of the polynomial.
-      return this.passThrough(fluid, c[0]! * 1e5);
+      // OSK 3.7 behaviour, kept in both profiles: without flow the outlet shows only the constant term of the polynomial
+      // (the lock-up pressure), under `corrected` no more than the inlet pressure.
+      return this.passThrough(fluid, open ? Math.min(c[0]! * 1e5, this.pin) : c[0]! * 1e5);
     }
     const pinBar = this.pin / 1e5;
     const jkc = jouleKelvinCoefficient(pinBar, this.tin, this.ctx.log);
-    const poutBar = c[0]! + c[1]! * pinBar + c[2]! * Math.pow(pinBar, 2) + c[3]! * Math.pow(pinBar, 3);
+    const setBar = c[0]! + c[1]! * pinBar + c[2]! * Math.pow(pinBar, 2) + c[3]! * Math.pow(pinBar, 3);
+    // Below its set point a regulator is wide open: it passes the inlet pressure, it cannot raise it.
+    const poutBar = open ? Math.min(setBar, pinBar) : setBar;
     this.pout = poutBar * 1e5;
     this.tout = this.tin + -jkc * (pinBar - poutBar);
     this.tstatin = this.tout;
