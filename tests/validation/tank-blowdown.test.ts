@@ -1,9 +1,10 @@
 /**
  * Tank blowdown mode (manual §11.8.4, never entered by the Java) under `corrected`, in the
- * engine-on burn. Rows T1–T3. Cost: ~4 s (four 300 s runs of the whole stage).
+ * engine-on burn. Rows T1–T4. Cost: ~5 s (five runs of the whole stage, 300–500 s).
  */
 import { describe, expect, it } from 'vitest';
-import { blowdownFigures, closedSupply } from './checks/system.js';
+import { blowdownFigures, closedSupply, loadFixture } from './checks/system.js';
+import type { TankT1 } from '../../worker/models/rocketpropulsion/tank-t1.js';
 
 describe('supply closed: both regulator outlets fixed at 8 bar, below the tank pressure', () => {
   const f = blowdownFigures(closedSupply(8));
@@ -49,5 +50,21 @@ describe.each([2, 5])('bottles at %d bar, below the tank pressure', (bar) => {
     expect(f.closedSteps).toBe(150);
     expect(f.pressureInside).toBe(true);
     expect(f.temperatureInside).toBe(true);
+  });
+});
+
+describe('the engine held at 80 % until the propellant is gone (controlRangeMin 0.8, 500 s)', () => {
+  const { sim, warnings } = loadFixture('engine-on', ['21_EngineController.controlRangeMin=0.8']);
+  const tank = sim.system.models.find((m) => m.name === '17_Tank') as TankT1;
+  for (let i = 0; i < 250; i++) sim.step();
+  const y = tank.YK;
+  it('T4 both compartments stop at their unusable residual (0.1 % of the load), the engine gives no thrust, no NaN', () => {
+    expect(y[18]! / tank.MLOX).toBeCloseTo(0.001, 9);
+    expect(y[19]! / tank.MLBR).toBeCloseTo(0.001, 9);
+    expect(sim.read('20_Engine', 'thrust')).toBe(0);
+    expect(warnings.map((w) => [w.source, w.text.replace(/ \(reported once.*/, '')])).toEqual([
+      ['17_Tank', 'Tank: fuel exhausted down to the unusable residual; the outlet runs dry'],
+      ['17_Tank', 'Tank: oxidizer exhausted down to the unusable residual; the outlet runs dry'],
+    ]);
   });
 });

@@ -41,6 +41,8 @@ export interface Quirks {
   readonly splitNaNAtZeroDemand: boolean;
   /** TankT1: the first wall-mass rates start from M = 0 at t = −0.5 s. */
   readonly tankFirstWallRateFromZero: boolean;
+  /** TankT1: any outflow demand is met, also after the liquid is gone (its mass goes negative, then NaN). */
+  readonly tankDeliversWhenEmpty: boolean;
   /** TankT1: blowdown mode (manual §11.8.4) is never entered; gas pressures always come from the inlets. */
   readonly tankBlowdownNeverEnabled: boolean;
   /** PRegT1: the outlet pressure follows the polynomial even above the inlet pressure (an emptied bottle still "feeds" the set point). */
@@ -98,6 +100,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   splitNaNAtZeroDemand: true,
   tankFirstWallRateFromZero: true,
   tankBlowdownNeverEnabled: true,
+  tankDeliversWhenEmpty: true,
   regulatorAboveInletPressure: true,
   valveFixedReferenceFlow: true,
   clockHalfSecondPerStep: true,

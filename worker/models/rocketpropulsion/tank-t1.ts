@@ -179,6 +179,9 @@ const INITIAL_ZEITA = -0.5;
 const SUPPLY_CLOSED_FRACTION = 0.01;
 const SUPPLY_PRESSURE_MARGIN = 0.01;
 
+/** Share of the initial liquid load a compartment cannot expel (the unusable residual, the heel). */
+const RESIDUAL_FRACTION = 0.001;
+
 /**
  * Oxidizer vapour pressure log10(p/mmHg) = A/T + B, coefficients by temperature range
  * (only evaluated at init).
@@ -537,11 +540,24 @@ export class TankT1 extends defineModel({
     // Both checks run (and log) for both outlets before the result is returned.
     const fuOk = this.acceptsOutletRequest(this.outputPortFuel, 'fuel');
     const oxOk = this.acceptsOutletRequest(this.outputPortOxidizer, 'oxidizer');
-    this.mfBoundFuel = this.outputPortFuel.boundaryMassflow;
-    this.mfBoundOx = this.outputPortOxidizer.boundaryMassflow;
+    this.mfBoundFuel = this.deliverable(this.outputPortFuel.boundaryMassflow, this.YK[FU.liqMass]!, this.MLBR, 'fuel');
+    this.mfBoundOx = this.deliverable(this.outputPortOxidizer.boundaryMassflow, this.YK[OX.liqMass]!, this.MLOX, 'oxidizer');
     this.inputPortFuelPressureGas.setBoundary(this.fuPressGas, NO_BOUNDARY, NO_BOUNDARY, this.mfBoundFuelPress);
     this.inputPortOxidizerPressureGas.setBoundary(this.oxPressGas, NO_BOUNDARY, NO_BOUNDARY, this.mfBoundOxPress);
     return fuOk && oxOk ? STEP_OK : STEP_ERROR;
+  }
+
+  /**
+   * The outflow the tank can give for a demand: under `corrected` (`quirks.tankDeliversWhenEmpty`
+   * off) no more than the liquid above the unusable residual (RESIDUAL_FRACTION of the load) within
+   * one step; once it is reached the outlet runs dry and the engine stops for want of propellant.
+   */
+  private deliverable(demand: number, liquid: number, load: number, label: string): number {
+    if (this.ctx.quirks.tankDeliversWhenEmpty) return demand;
+    const available = Math.max(0, liquid - RESIDUAL_FRACTION * load) / (this.ctx.time.stepSize / 1000);
+    if (demand <= available) return demand;
+    this.ctx.log.warnOnce(`Tank: ${label} exhausted down to the unusable residual; the outlet runs dry`, this.name);
+    return available;
   }
 
   /** A liquid outlet can only take a mass-flow demand, not a pressure or temperature one. */
