@@ -1,9 +1,9 @@
 /**
  * The Sweep panel: takes a sweep spec (the same YAML/JSON as `osk-sim sweep`, or a form for one
- * or two parameters), runs it on Web Workers (navigator.hardwareConcurrency less one for the page) with the same kernel,
+ * or two parameters), runs it on navigator.hardwareConcurrency Web Workers with the same kernel,
  * and shows an envelope plot of a column over time, a scatter of a metric against a parameter
- * and the summary table, with CSV download. The page thread only draws: the live panels keep
- * their frame rate while a sweep runs.
+ * and the summary table, with CSV download. The page thread only draws, and a frame governor
+ * holds workers back while the page misses frames: the live panels stay fluid during a sweep.
  */
 import type { CaseResult } from '../sweep/case-runner.js';
 import { parseSweepSpec, type SweepSpec } from '../sweep/spec.js';
@@ -11,6 +11,7 @@ import { csvCells, summaryCsv, summaryHeader, summaryRow } from '../sweep/summar
 import { download } from './download.js';
 import { examples } from './examples.js';
 import { registerPanel } from './panels.js';
+import { FrameGovernor } from './frame-governor.js';
 import { drawEnvelope, drawScatter, envelope, type Envelope } from './sweep-plots.js';
 import './sweep-panel.css';
 import type { FromSweepWorker, ToSweepWorker } from './sweep-worker.js';
@@ -20,9 +21,9 @@ const specExamples = Object.entries(specSources)
   .map(([path, load]) => ({ name: path.slice(path.lastIndexOf('/') + 1), load }))
   .sort((a, b) => a.name.localeCompare(b.name));
 
-/** One Web Worker per core but one (at least one): the page keeps a core for its own frames. */
+/** One Web Worker per core; the frame governor makes room for the page when it needs it. */
 function defaultWorkers(): number {
-  return Math.max(1, (navigator.hardwareConcurrency || 2) - 1);
+  return Math.max(1, navigator.hardwareConcurrency || 2);
 }
 
 /** How often the envelope and the table are rebuilt while results come in (longer for big sweeps). */
@@ -32,10 +33,14 @@ interface Run {
   readonly spec: SweepSpec;
   readonly columns: readonly string[];
   readonly workers: Worker[];
+  /** Workers without a case in hand, ready for one when the governor allows. */
+  readonly idle: Worker[];
+  readonly governor: FrameGovernor;
   readonly results: Map<number, CaseResult>;
   nominal: CaseResult | null;
   count: number;
   next: number;
+  nominalSent: boolean;
   readonly t0: number;
   finished: boolean;
 }
@@ -167,7 +172,20 @@ export class SweepPanel {
     const xml = await example.load();
     const columns = spec.envelope.length ? spec.envelope.map((e) => e.column) : [...new Set(spec.metrics.map((m) => m.column))];
     const n = Math.max(1, Math.min(64, Math.floor(Number(this.workersInput.value)) || 1));
-    const run: Run = { spec, columns, workers: [], results: new Map(), nominal: null, count: 0, next: 0, t0: performance.now(), finished: false };
+    const run: Run = {
+      spec,
+      columns,
+      workers: [],
+      idle: [],
+      governor: new FrameGovernor(n, () => this.feedIdle(run)),
+      results: new Map(),
+      nominal: null,
+      count: 0,
+      next: 0,
+      nominalSent: false,
+      t0: performance.now(),
+      finished: false,
+    };
     this.run = run;
     this.fillSelect(this.envelopeColumn, columns);
     this.fillSelect(this.scatterMetric, spec.metrics.map((m) => m.name));
@@ -178,20 +196,11 @@ export class SweepPanel {
     this.downloadButton.disabled = true;
     this.status.dataset['state'] = 'running';
     this.status.textContent = 'Starting…';
-    let nominalSent = false;
     const init: ToSweepWorker = { type: 'init', spec, xml, file: example.name, series: columns };
     for (let i = 0; i < n; i++) {
       const w = new Worker(new URL('./sweep-worker.ts', import.meta.url), { type: 'module' });
       run.workers.push(w);
-      const feed = () => {
-        if (this.run !== run || run.finished) return;
-        if (!nominalSent) {
-          nominalSent = true;
-          w.postMessage({ type: 'nominal' } satisfies ToSweepWorker);
-        } else if (run.next < run.count) {
-          w.postMessage({ type: 'run', k: run.next++ } satisfies ToSweepWorker);
-        }
-      };
+      const feed = () => this.feed(run, w);
       w.onmessage = (e: MessageEvent<FromSweepWorker>) => {
         const m = e.data;
         if (this.run !== run) return;
@@ -203,8 +212,7 @@ export class SweepPanel {
         if (m.type === 'ready') {
           run.count = m.count;
           if (i === 0) this.table.replaceChildren(this.tableHead(spec), el('tbody'));
-          // Each worker keeps one case in hand: the sweep needs no more workers than cases.
-          if (i <= m.count) feed();
+          feed();
           return;
         }
         if (m.nominal) run.nominal = m.result;
@@ -221,9 +229,34 @@ export class SweepPanel {
     }
   }
 
-  private finish(run: Run): void {
+  /** Gives worker w the next case (the nominal run first), or parks it while the governor holds it back. */
+  private feed(run: Run, w: Worker): void {
+    if (this.run !== run || run.finished) return;
+    const busy = run.workers.length - run.idle.length;
+    if (busy > run.governor.active) {
+      run.idle.push(w);
+      return;
+    }
+    if (!run.nominalSent) {
+      run.nominalSent = true;
+      w.postMessage({ type: 'nominal' } satisfies ToSweepWorker);
+    } else if (run.next < run.count) {
+      w.postMessage({ type: 'run', k: run.next++ } satisfies ToSweepWorker);
+    } else run.idle.push(w);
+  }
+
+  private feedIdle(run: Run): void {
+    for (const w of run.idle.splice(0)) this.feed(run, w);
+  }
+
+  private endRun(run: Run): void {
     run.finished = true;
+    run.governor.dispose();
     for (const w of run.workers) w.terminate();
+  }
+
+  private finish(run: Run): void {
+    this.endRun(run);
     this.runButton.disabled = false;
     this.stopButton.disabled = true;
     this.downloadButton.disabled = false;
@@ -234,8 +267,7 @@ export class SweepPanel {
   private stop(why: 'stopped' | 'replaced' | 'error'): void {
     const run = this.run;
     if (!run || run.finished) return;
-    run.finished = true;
-    for (const w of run.workers) w.terminate();
+    this.endRun(run);
     this.runButton.disabled = false;
     this.stopButton.disabled = true;
     this.downloadButton.disabled = run.results.size === 0;
@@ -273,7 +305,7 @@ export class SweepPanel {
     const done = run.results.size;
     const notOk = [...run.results.values()].filter((r) => r.status !== 'ok').length;
     const state = this.status.dataset['state'];
-    const word = state === 'done' ? 'done' : state === 'running' ? 'running' : state ?? '';
+    const word = state === 'running' ? `running on ${run.governor.active} of ${run.workers.length} workers` : state ?? '';
     this.status.textContent = `${done}/${run.count} cases${notOk ? `, ${notOk} not ok` : ''} · ${((now - run.t0) / 1000).toFixed(1)} s · ${word}`;
     this.drawPlots(run);
   }

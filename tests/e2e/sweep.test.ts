@@ -51,9 +51,9 @@ describe('Sweep panel', () => {
     await ui.menu(page, 'menu-figures', 'menu-figures-sweep');
     await byId('sweep-panel').waitFor();
     await byId('sweep-spec').fill(SPEC('Rocket-Stage-Simulation.xml'));
-    // One worker per core but one: the page keeps a core for its own frames.
+    // One worker per core; the frame governor holds some back while the page misses frames.
     const cores = await page.evaluate(() => navigator.hardwareConcurrency);
-    expect(await byId('sweep-workers').inputValue()).toBe(String(Math.max(1, cores - 1)));
+    expect(await byId('sweep-workers').inputValue()).toBe(String(cores));
 
     // Count animation frames while the sweep runs.
     await page.evaluate(() => {
@@ -69,6 +69,7 @@ describe('Sweep panel', () => {
     });
     const t0 = Date.now();
     await byId('sweep-run').click();
+    await expect.poll(() => byId('sweep-status').textContent(), { timeout: 20_000, interval: 50 }).toMatch(new RegExp(`cases · [\\d.]+ s · (running on [1-${cores}] of ${cores} workers|done)$`));
     await expect.poll(() => byId('sweep-status').getAttribute('data-state'), { timeout: 120_000, interval: 50 }).toBe('done');
     const seconds = (Date.now() - t0) / 1000;
     const frames = await page.evaluate(() => {
