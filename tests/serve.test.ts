@@ -193,8 +193,9 @@ describe('startServer', () => {
   });
 
   it('drops a client that stops reading, and keeps serving the others', async () => {
-    // 16 KiB frames every millisecond: 16 MB/s fills a socket that nobody reads within a second.
-    const sim = new FakeSim({ width: 2000 });
+    // 4 KiB frames every millisecond: 4 MB/s fills a socket that nobody reads within seconds,
+    // yet a reading client keeps up even on a loaded machine (at 16 MB/s it was dropped too).
+    const sim = new FakeSim({ width: 500 });
     sim.time.interval = 1;
     const { url } = await start({ maxBufferedBytes: 1024 * 1024, sim, pacing: 'realtime' });
     const good = new SimClient(url);
