@@ -120,6 +120,28 @@ describe('physics profiles', () => {
     expect(table.split('\n')[8]).toMatch(/^2010-03-01T22:55:00\.000\t/);
   });
 
+  it("logOutput's window cuts the table, not the telemetry: frames go on past its end", () => {
+    const sim = load('engine-on', CORRECTED_PROFILE);
+    let table = '';
+    sim.onTable((c) => (table += c));
+    const frames: number[] = [];
+    sim.onFrame((f) => frames.push(f.timeMs));
+    sim.start();
+    for (let i = 0; i < 150; i++) sim.step();
+    sim.finish();
+    const start = Date.parse('2010-03-01T22:55:00.000Z');
+    const rows = table.split('\n').filter((l) => /^\d{4}-/.test(l)).map((l) => (Date.parse(`${l.slice(0, 23)}Z`) - start) / 1000);
+    // logOutput start="0.0" end="250.0" factor="1": one row per step up to 250 s.
+    expect([rows[0], rows[rows.length - 1], rows.length]).toEqual([0, 250, 126]);
+    expect([frames.length, (frames[frames.length - 1]! - start) / 1000]).toEqual([151, 300]);
+  });
+
+  it('the bundled inputs in work/ log the whole run (logOutput end 1e9 s)', () => {
+    for (const f of readdirSync(join(ROOT, 'work')).filter((n) => n.endsWith('.xml'))) {
+      expect(readFileSync(join(ROOT, 'work', f), 'utf8'), f).toMatch(/<logOutput start="0\.0" end="1\.0E9"/);
+    }
+  });
+
   it('the README table lists exactly the quirk switches', () => {
     const readme = readFileSync(join(ROOT, 'README.md'), 'utf8');
     const section = readme.slice(readme.indexOf('### OSK 3.7 behaviour'), readme.indexOf('Floating point:'));

@@ -503,7 +503,8 @@
       </mesh>
   </meshes>
 
-  <logOutput start="0.0" end="250.0" factor="10" delimiter="\t">
+  <!-- end: mission time [s] at which the table stops (manual §8.7); 1.0E9 logs the whole run. Plots and telemetry are not limited by it. -->
+  <logOutput start="0.0" end="1.0E9" factor="10" delimiter="\t">
     <entry model="timeHandler" variable="simulatedMissionTime" header="Mission Time" format="%1$tFT%1$tH:%1$tM:%1$tS.%1$tL"/>
     <entry model="00_HPBottle" variable="ptotal" format="%6.6f"/>
     <entry model="01_HPBottle" variable="ptotal" format="%6.6f"/>

@@ -4,6 +4,7 @@
  */
 
 import { javaPow } from './java-pow.js';
+import * as det from './det-math.js';
 
 /** Ambient state in the Engine's units: temperature in °C, pressure in Pa, density in kg/m³. */
 export interface AmbientState {
@@ -36,7 +37,7 @@ export function nasaAtmosphere(alt: number, out: AmbientState, osk37Constant: bo
     pKpa = 101.29 * javaPow((ta + CELSIUS_TO_KELVIN) / 288.08, 5.256);
   } else if (alt > TROPOPAUSE && alt < UPPER_STRATOSPHERE) {
     ta = -56.46;
-    pKpa = (osk37Constant ? OSK37_LOWER_STRATOSPHERE_P0_KPA : LOWER_STRATOSPHERE_P0_KPA) * Math.exp(1.73 - 0.000157 * alt);
+    pKpa = (osk37Constant ? OSK37_LOWER_STRATOSPHERE_P0_KPA : LOWER_STRATOSPHERE_P0_KPA) * det.exp(1.73 - 0.000157 * alt);
   } else if (alt >= UPPER_STRATOSPHERE) {
     ta = -131.21 + 0.00299 * alt;
     pKpa = 2.488 * javaPow((ta + CELSIUS_TO_KELVIN) / 216.6, -11.388);

@@ -7,6 +7,7 @@
  * Work arrays are allocated once per integrator instance; an integration call allocates nothing.
  */
 import type { SimLog } from '../kernel/log.js';
+import * as det from './det-math.js';
 
 /** y' = f(x, y): write the n derivatives into `f`. `y` must not be modified. */
 export type DerivativeFn = (x: number, y: ArrayLike<number>, f: Float64Array) => void;
@@ -29,7 +30,7 @@ export const MAX_EQUATIONS = 20;
 
 // OSK halves 1.0 until 1 + ε == 1 and doubles once more: exactly 2^-52 = Number.EPSILON.
 const EPSILON = Number.EPSILON;
-const EPS1 = Math.pow(EPSILON, 0.75);
+const EPS1 = det.pow(EPSILON, 0.75);
 const EPS2 = 100.0 * EPSILON;
 
 const ZEROS = new Float64Array(MAX_EQUATIONS);

@@ -5,12 +5,13 @@
  */
 
 import { zeroMat3, type Mat3 } from './mat3.js';
+import * as det from './det-math.js';
 
 /** GMST of the x-axis of J2000 at the J2000 epoch [rad]. */
 const GMST_J2000 = 1.74476716333061;
 /**
- * Earth rotation rate [rad/s], written 7.2921158553·Math.pow(10, -5) in Java. HotSpot's
- * Math.pow(10, -5) is exactly 1e-5 (V8's pow, like StrictMath, is one ulp low), so the
+ * Earth rotation rate [rad/s], written 7.2921158553·det.pow(10, -5) in Java. HotSpot's
+ * det.pow(10, -5) is exactly 1e-5 (V8's pow, like StrictMath, is one ulp low), so the
  * product is taken with the literal 1e-5.
  */
 const OMEGA_EARTH = 7.2921158553 * 1e-5;
@@ -95,20 +96,20 @@ export function zeileEciToEcef(
 
   // Precession (IAU 1976), angles in arcsec then rad.
   const t = jd2000Tt / 36525;
-  const t2 = Math.pow(t, 2);
-  const t3 = Math.pow(t, 3);
+  const t2 = det.pow(t, 2);
+  const t3 = det.pow(t, 3);
   let zeta = 2306.2181 * t + 0.30188 * t2 + 0.017998 * t3;
   let th = 2004.3109 * t - 0.42665 * t2 - 0.041833 * t3;
   let z = zeta + 0.7928 * t2 + 0.000205 * t3;
   zeta = arcsecToRad(zeta, pi);
   th = arcsecToRad(th, pi);
   z = arcsecToRad(z, pi);
-  const sz = Math.sin(z);
-  const cz = Math.cos(z);
-  const sc = Math.sin(zeta);
-  const cc = Math.cos(zeta);
-  const st = Math.sin(th);
-  const ct = Math.cos(th);
+  const sz = det.sin(z);
+  const cz = det.cos(z);
+  const sc = det.sin(zeta);
+  const cc = det.cos(zeta);
+  const st = det.sin(th);
+  const ct = det.cos(th);
   const p: Mat3 = [
     [-sz * sc + cz * ct * cc, -sz * cc - cz * ct * sc, -cz * st],
     [cz * sc + sz * ct * cc, cz * cc - sz * ct * sc, -sz * st],
@@ -118,15 +119,15 @@ export function zeileEciToEcef(
   // One-term nutation driven by the Moon's ascending node.
   let om = 125 * 3600 + 2 * 60 + 40.28 - (1934 * 3600 + 8 * 60 + 10.539) * t + 7.455 * t2 + 0.008 * t3;
   om = arcsecToRad(om, pi);
-  const dp = ((-17.2 / 3600) * pi) / 180 * Math.sin(om);
-  const de = ((9.203 / 3600) * pi) / 180 * Math.cos(om);
+  const dp = ((-17.2 / 3600) * pi) / 180 * det.sin(om);
+  const de = ((9.203 / 3600) * pi) / 180 * det.cos(om);
   const e = (23.43929111 * pi) / 180;
-  const ce = Math.cos(e);
-  const se = Math.sin(e);
-  const ced = Math.cos(e + de);
-  const sed = Math.sin(e + de);
-  const cdp = Math.cos(dp);
-  const sdp = Math.sin(dp);
+  const ce = det.cos(e);
+  const se = det.sin(e);
+  const ced = det.cos(e + de);
+  const sed = det.sin(e + de);
+  const cdp = det.cos(dp);
+  const sdp = det.sin(dp);
   const n: Mat3 = [
     [cdp, -ce * sdp, -se * sdp],
     [ced * sdp, ce * ced * cdp + se * sed, se * ced * cdp - ce * sed],
@@ -135,8 +136,8 @@ export function zeileEciToEcef(
 
   const gmst = zeileGmst(jd2000Ut1);
   const earthAngle = apparent ? gmst + dp * ce : gmst;
-  const cg = Math.cos(earthAngle);
-  const sg = Math.sin(earthAngle);
+  const cg = det.cos(earthAngle);
+  const sg = det.sin(earthAngle);
   const theta: Mat3 = [
     [cg, sg, 0],
     [-sg, cg, 0],

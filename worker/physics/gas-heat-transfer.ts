@@ -4,6 +4,7 @@
  */
 import type { SimLog } from '../kernel/log.js';
 import { CP_HELIUM, type HeliumProps } from './helium.js';
+import * as det from './det-math.js';
 
 /** The two switches of `Quirks` (worker/kernel/profile.ts) this correlation reads. */
 export interface HeatTransferQuirks {
@@ -49,10 +50,10 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
     r = RE_NO_HEAT_TRANSFER;
   }
   const exponent = quirks.nusseltIntegerExponent ? NUSSELT_EXPONENT : GNIELINSKI_EXPONENT;
-  const xi = Math.pow(1.82 * Math.log10(r) - 1.64, -2);
+  const xi = det.pow(1.82 * det.log10(r) - 1.64, -2);
   const nu =
-    (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (Math.pow(pr, exponent) - 1))) *
-    (1 + Math.pow(d / l, exponent));
+    (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (det.pow(pr, exponent) - 1))) *
+    (1 + det.pow(d / l, exponent));
   return (nu * he.lambda) / d;
 }
 
@@ -62,7 +63,7 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
  */
 function laminarNusselt(re: number, pr: number, d: number, l: number): number {
   const gz = (re * pr * d) / l;
-  return NU_LAMINAR + (0.0668 * gz) / (1 + 0.04 * Math.pow(gz, 2 / 3));
+  return NU_LAMINAR + (0.0668 * gz) / (1 + 0.04 * det.pow(gz, 2 / 3));
 }
 
 /**
@@ -73,5 +74,5 @@ function laminarNusselt(re: number, pr: number, d: number, l: number): number {
  */
 export function heatToGas(alphaArea: number, tWall: number, tGas: number, mdot: number): number {
   const c = mdot * CP_HELIUM;
-  return c > 0 ? c * (tWall - tGas) * -Math.expm1(-alphaArea / c) : 0;
+  return c > 0 ? c * (tWall - tGas) * -det.expm1(-alphaArea / c) : 0;
 }

@@ -3,6 +3,7 @@
  * (Fichter/Grimm, Flugmechanik 2009), as Java ScStructure.getPositionEllipsoidLatLonAlt.
  * The Math.pow calls mirror the Java so results match it to the last bit where the libraries agree.
  */
+import * as det from './det-math.js';
 
 /** WGS-84 semi-major axis [m]. */
 export const WGS84_A = 6378137.0;
@@ -18,17 +19,17 @@ export const OSK37_WGS84_E = 0.08181919;
  */
 export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] = [0, 0, 0], e = OSK37_WGS84_E): number[] {
   const a = WGS84_A;
-  const b = a * Math.sqrt(1.0 - Math.pow(e, 2.0));
-  const ePrimeSq = (Math.pow(a, 2.0) - Math.pow(b, 2.0)) / Math.pow(b, 2.0);
-  const p = Math.sqrt(Math.pow(x, 2.0) + Math.pow(y, 2.0));
-  const theta = Math.atan((z * a) / (p * b));
-  const lat = Math.atan(
-    (z + ePrimeSq * b * Math.pow(Math.sin(theta), 3.0)) /
-      (p - Math.pow(e, 2.0) * a * Math.pow(Math.cos(theta), 3.0)),
+  const b = a * Math.sqrt(1.0 - det.pow(e, 2.0));
+  const ePrimeSq = (det.pow(a, 2.0) - det.pow(b, 2.0)) / det.pow(b, 2.0);
+  const p = Math.sqrt(det.pow(x, 2.0) + det.pow(y, 2.0));
+  const theta = det.atan((z * a) / (p * b));
+  const lat = det.atan(
+    (z + ePrimeSq * b * det.pow(det.sin(theta), 3.0)) /
+      (p - det.pow(e, 2.0) * a * det.pow(det.cos(theta), 3.0)),
   );
-  const n = a / Math.sqrt(1.0 - Math.pow(e, 2.0) * Math.pow(Math.sin(lat), 2.0));
+  const n = a / Math.sqrt(1.0 - det.pow(e, 2.0) * det.pow(det.sin(lat), 2.0));
   out[0] = lat;
-  out[1] = Math.atan2(y, x);
-  out[2] = p / Math.cos(lat) - n;
+  out[1] = det.atan2(y, x);
+  out[2] = p / det.cos(lat) - n;
   return out;
 }

@@ -4,6 +4,7 @@
  * 40 bar from 0 to 320 bar, linear in p between two nodes.
  */
 import type { SimLog } from '../kernel/log.js';
+import * as det from './det-math.js';
 
 /** KOEFF[power][pressure node]; node j sits at 40·j bar. */
 const KOEFF: readonly (readonly number[])[] = [
@@ -44,7 +45,7 @@ export function javaInt(x: number): number {
 /** Σ_i KOEFF[i][j]·T^i, summed from i = 0 as the reference does. */
 function nodePolynomial(j: number, tK: number, log?: SimLog): number {
   let p = 0;
-  for (let i = 0; i < POWERS; i++) p = p + jkcParam(i, j, log) * Math.pow(tK, i);
+  for (let i = 0; i < POWERS; i++) p = p + jkcParam(i, j, log) * det.pow(tK, i);
   return p;
 }
 

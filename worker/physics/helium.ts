@@ -6,6 +6,7 @@
  * The operations follow the reference order so the results agree to the last bit where the
  * math library does.
  */
+import * as det from './det-math.js';
 
 export interface HeliumProps {
   /** Dynamic viscosity [Pa·s]. */
@@ -42,16 +43,16 @@ const ROKR = 69.45;
 const LR = 1.38;
 const GAMMA = 323.4165875;
 /** Constant subexpressions of HELIUM, computed once (the same doubles the formula yields). */
-const FQ0_BASE = 1.22 * Math.pow(LR, 0.15);
-const LAMBDA_EXCESS_DIVISOR = GAMMA * Math.pow(0.301, 5);
+const FQ0_BASE = 1.22 * det.pow(LR, 0.15);
+const LAMBDA_EXCESS_DIVISOR = GAMMA * det.pow(0.301, 5);
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
  * Shared with the bottle's pressure search.
  */
 export function compressibilityFactor(tK: number): number {
-  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * Math.pow(tK, 2);
-  return f - 4.595341e-12 * Math.pow(tK, 3);
+  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * det.pow(tK, 2);
+  return f - 4.595341e-12 * det.pow(tK, 3);
 }
 
 /** Fortran SIGN(1, x): +1 for x ≥ 0 (including 0), −1 otherwise. */
@@ -70,21 +71,21 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   // Zero-pressure viscosity.
   const pred = pBar / 2.27;
   const tred = tK / 5.19;
-  let xi0 = 0.807 * Math.pow(tred, 0.618) - 0.357 * Math.exp(-0.449 * tred);
+  let xi0 = 0.807 * det.pow(tred, 0.618) - 0.357 * det.exp(-0.449 * tred);
   xi0 = xi0 + 0.018;
-  const fq0 = FQ0_BASE * (1 + 0.00385 * Math.pow(Math.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
+  const fq0 = FQ0_BASE * (1 + 0.00385 * det.pow(det.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
-  const a = (0.001245 * Math.exp(5.1726 * Math.pow(tred, -0.3286))) / tred;
+  const a = (0.001245 * det.exp(5.1726 * det.pow(tred, -0.3286))) / tred;
   const b = a * (1.6553 * tred - 1.2723);
   const c = 0.4489 / tred;
-  const d = (1.7368 * Math.exp(2.231 * Math.pow(tred, -7.6351))) / tred;
+  const d = (1.7368 * det.exp(2.231 * det.pow(tred, -7.6351))) / tred;
   const e = 1.3088;
-  const f = 0.9425 * Math.exp(-0.1853 * Math.pow(tred, 0.4489));
+  const f = 0.9425 * det.exp(-0.1853 * det.pow(tred, 0.4489));
   const xi =
-    xi0 * (1 + (a * Math.pow(pred, e)) / (b * Math.pow(pred, f) + Math.pow(1 + c * Math.pow(pred, d), -1)));
-  const fq = 1 + (fq0 - 1) * (Math.pow(xi / xi0, -1) - 0.007 * Math.pow(Math.log(xi / xi0), 4));
+    xi0 * (1 + (a * det.pow(pred, e)) / (b * det.pow(pred, f) + det.pow(1 + c * det.pow(pred, d), -1)));
+  const fq = 1 + (fq0 - 1) * (det.pow(xi / xi0, -1) - 0.007 * det.pow(det.log(xi / xi0), 4));
   r.eta = (xi * fq) / XI;
 
   r.z = 1.0 + compressibilityFactor(tK) * pBar;
@@ -93,7 +94,7 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
 
   const lambda0 = eta0 * 2.5 * CV_HELIUM * 0.99;
   const rhoRed = r.rho / ROKR;
-  r.lambda = lambda0 + (0.121 * (Math.exp(0.15 * rhoRed) - 1)) / LAMBDA_EXCESS_DIVISOR;
+  r.lambda = lambda0 + (0.121 * (det.exp(0.15 * rhoRed) - 1)) / LAMBDA_EXCESS_DIVISOR;
 
   r.nue = r.eta / r.rho;
   return r;

@@ -5,9 +5,10 @@
  * Written from the jar's algorithm and constants, with the floating-point operations in JAT's order.
  */
 import { zeroMat3, type Mat3 } from './mat3.js';
+import * as det from './det-math.js';
 
-/** JAT's MathUtils.PI = Math.acos(-1). */
-const PI = Math.acos(-1);
+/** JAT's MathUtils.PI = det.acos(-1). */
+const PI = det.acos(-1);
 const DEG2RAD = PI / 180.0;
 const ARCSEC2RAD = PI / 648000.0;
 const PI2 = 2.0 * PI;
@@ -87,8 +88,8 @@ export class JatTime {
 
 /** JAT's RotationMatrix(axis, angle): the frame rotation about x (1), y (2) or z (3). */
 export function rotation(axis: 1 | 2 | 3, angle: number): Mat3 {
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
+  const c = det.cos(angle);
+  const s = det.sin(angle);
   const ms = -1.0 * s;
   const r = zeroMat3();
   for (let i = 0; i < 3; i++) r[i]![i] = c;
@@ -286,8 +287,8 @@ export class JatEarthRef {
     this.dpsi = 0.0;
     for (const c of NUTATION_TERMS) {
       const arg = (c[0]! * l + c[1]! * lp + c[2]! * f + c[3]! * d + c[4]! * this.Om) * ARCSEC2RAD;
-      this.dpsi += (c[5]! + c[6]! * t) * Math.sin(arg);
-      this.deps += (c[7]! + c[8]! * t) * Math.cos(arg);
+      this.dpsi += (c[5]! + c[6]! * t) * det.sin(arg);
+      this.deps += (c[7]! + c[8]! * t) * det.cos(arg);
     }
     this.dpsi = 1.0e-5 * this.dpsi * ARCSEC2RAD;
     this.deps = 1.0e-5 * this.deps * ARCSEC2RAD;
@@ -304,8 +305,8 @@ export class JatEarthRef {
   eqnEquinox(mjdTt: number): number {
     this.nutAngles(mjdTt);
     return (
-      this.dpsi * Math.cos(this.meanObliquity(mjdTt)) +
-      (0.002649 * Math.sin(this.Om) + 6.3e-5 * Math.sin(2.0 * this.Om)) * ARCSEC2RAD
+      this.dpsi * det.cos(this.meanObliquity(mjdTt)) +
+      (0.002649 * det.sin(this.Om) + 6.3e-5 * det.sin(2.0 * this.Om)) * ARCSEC2RAD
     );
   }
 

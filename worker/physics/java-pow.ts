@@ -7,6 +7,7 @@
  * About 0.2 µs a call (V8 Math.pow: ~0.03 µs), so keep it to the places where the reference
  * numbers depend on it.
  */
+import * as det from './det-math.js';
 
 // ln 2 in three parts; the first two have 40 significant bits, so k·part is exact for |k| < 2^13.
 const LN2_A = 0.6931471805601177;
@@ -20,8 +21,8 @@ const TAYLOR_TERMS = 9;
 const SPLIT = 134217729;
 /** Beyond these the fast path hands over to Math.pow (overflow, subnormal results, huge x). */
 const MAX_EXP_ARG = 708;
-const MIN_X = Math.pow(2, -1000);
-const MAX_X = Math.pow(2, 1000);
+const MIN_X = det.pow(2, -1000);
+const MAX_X = det.pow(2, 1000);
 
 /** Result of the double-double helpers, R[0] + R[1] (a typed array is faster than module lets). */
 const R = new Float64Array(2);
@@ -74,7 +75,7 @@ function ddExpSeries(ah: number, al: number): void {
   const r0l = R[1] + (al - k * LN2_C);
   const rh0 = r0h + r0l;
   const rl0 = r0l - (rh0 - r0h);
-  const scale = Math.pow(2, -SQUARINGS);
+  const scale = det.pow(2, -SQUARINGS);
   const sh = rh0 * scale;
   const sl = rl0 * scale;
   // expm1(s) = s·(1 + s/2·(1 + s/3·(1 + …))), Horner in double-double.
@@ -102,7 +103,7 @@ function ddExpSeries(ah: number, al: number): void {
     el = R[1];
   }
   ddAdd(1, 0, eh, el);
-  const p = Math.pow(2, k); // exact for integer k
+  const p = det.pow(2, k); // exact for integer k
   R[0] *= p;
   R[1] *= p;
 }
@@ -145,7 +146,7 @@ function ddExp(ah: number, al: number): void {
   const tl = EXP_LO[j]!;
   ddMul(th, tl, R[0], R[1]);
   ddAdd(th, tl, R[0], R[1]);
-  const p = Math.pow(2, (k - j) / EXP_TABLE_SIZE); // exact for integer powers
+  const p = det.pow(2, (k - j) / EXP_TABLE_SIZE); // exact for integer powers
   R[0] *= p;
   R[1] *= p;
 }
@@ -170,12 +171,12 @@ export function javaPowInt(x: number, n: number): number {
     lo = e - (hi - p);
   }
   // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
-  return Number.isFinite(hi) ? hi : Math.pow(x, n);
+  return Number.isFinite(hi) ? hi : det.pow(x, n);
 }
 
 /**
  * Σ c[i]·x^i summed in index order, each power as javaPowInt gives it (Java code that writes
- * `c[i] * Math.pow(x, i)`). The double-double power is carried from one index to the next,
+ * `c[i] * det.pow(x, i)`). The double-double power is carried from one index to the next,
  * which yields the same roundings as computing every power afresh.
  */
 export function javaPowSeries(c: readonly number[], x: number): number {
@@ -191,7 +192,7 @@ export function javaPowSeries(c: readonly number[], x: number): number {
       const e = R[1] + lo * x;
       hi = p + e;
       lo = e - (hi - p);
-      s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
+      s = s + c[i]! * (Number.isFinite(hi) ? hi : det.pow(x, i));
     }
   }
   return s;
@@ -205,11 +206,11 @@ export function javaPow(x: number, y: number): number {
       const r = javaPow(-x, y);
       return Math.abs(y) % 2 === 1 ? -r : r;
     }
-    return Math.pow(x, y);
+    return det.pow(x, y);
   }
   if (y === 0.5) return Math.sqrt(x);
   // ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double.
-  const l0 = Math.log(x);
+  const l0 = det.log(x);
   ddExp(l0, 0);
   const d = (x - R[0] - R[1]) / R[0];
   const lh = l0 + (d - 0.5 * d * d);
@@ -217,7 +218,7 @@ export function javaPow(x: number, y: number): number {
   twoProd(y, lh);
   const ph = R[0] + (R[1] + y * ll);
   const pl = R[1] + y * ll - (ph - R[0]);
-  if (!(Math.abs(ph) <= MAX_EXP_ARG)) return Math.pow(x, y);
+  if (!(Math.abs(ph) <= MAX_EXP_ARG)) return det.pow(x, y);
   ddExp(ph, pl);
   return R[0] + R[1];
 }

@@ -11,6 +11,7 @@ import { JatGravityModel } from '../../physics/jat-gravity.js';
 import { JatEarthRef, JatTime } from '../../physics/jat-earth-ref.js';
 import { zeroMat3, type Mat3 } from '../../physics/mat3.js';
 import type { GravityField } from '../../physics/model-links.js';
+import * as det from '../../physics/det-math.js';
 
 /** MJD of 1970-01-01T00:00Z: with it MJD_UTC is the mission time itself. */
 export const UNIX_EPOCH_MJD = 40587;
@@ -120,8 +121,8 @@ export class OSKGravityModel extends defineModel({
 
 /** R3(angle)·m into out: the Earth-fixed frame turned further by `angle` about its z axis. */
 function turnedAboutZ(m: Mat3, angle: number, out: Mat3): Mat3 {
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
+  const c = det.cos(angle);
+  const s = det.sin(angle);
   for (let j = 0; j < 3; j++) {
     const x = m[0]![j]!;
     const y = m[1]![j]!;

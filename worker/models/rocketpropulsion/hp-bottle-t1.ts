@@ -8,6 +8,7 @@ import { defineModel, manipulatable, readable, STEP_ERROR, STEP_OK } from '../..
 import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, heliumState } from '../../physics/helium.js';
 import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
 import { rejectsBoundaryDemand } from './gas-boundary.js';
+import * as det from '../../physics/det-math.js';
 
 /** OSK's GLoad.load(): a constant 9.81 m/s². */
 const G_LOAD = 9.81;
@@ -20,7 +21,7 @@ const INIT_MASSFLOW = 0.01;
 
 /** Specific enthalpy of helium [J/kg] at temperature T referred to 5 bar (manual eq. 11.1). */
 function enthalpy(t: number): number {
-  return -19846.5 + 5732.967 * t - 2.42982 * Math.pow(t, 2) + 3.332099e-3 * Math.pow(t, 3);
+  return -19846.5 + 5732.967 * t - 2.42982 * det.pow(t, 2) + 3.332099e-3 * det.pow(t, 3);
 }
 
 export class HPBottleT1 extends defineModel({
@@ -60,9 +61,9 @@ export class HPBottleT1 extends defineModel({
     // OSK 3.7 behaviour, kept in both profiles: repeated init() multiplies the pressure by 1e5 again.
     this.ptotal = this.ptotal * 1e5;
     const pi = this.ctx.quirks.truncatedPi ? PI_BOTTLE : Math.PI;
-    const radius = Math.pow((this.volume * 3) / (4 * pi), 0.33333);
+    const radius = det.pow((this.volume * 3) / (4 * pi), 0.33333);
     this.diam = radius * 2;
-    this.surface = 4 * pi * Math.pow(radius, 2);
+    this.surface = 4 * pi * det.pow(radius, 2);
     this.qHFlow = 0.0;
     this.pinit = this.ptotal;
     this.twall = this.ttotal;
@@ -102,8 +103,8 @@ export class HPBottleT1 extends defineModel({
     const tw = this.twall;
     const t = this.ttotal;
     const prandtl = (CP_HELIUM * he.eta) / he.lambda;
-    const grashof = Math.abs(G_LOAD * Math.pow(this.diam, 3) * (tw - t)) / (Math.pow(he.nue, 2) * ((tw + t) / 2));
-    const nusselt = 0.098 * Math.pow(grashof * prandtl, 0.345);
+    const grashof = Math.abs(G_LOAD * det.pow(this.diam, 3) * (tw - t)) / (det.pow(he.nue, 2) * ((tw + t) / 2));
+    const nusselt = 0.098 * det.pow(grashof * prandtl, 0.345);
     const alpha = (nusselt * he.lambda) / this.diam;
     const qNew = alpha * this.surface * (tw - t);
 

@@ -7,6 +7,7 @@ import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
 import { CP_HELIUM, helium } from '../../physics/helium.js';
 import { gasWallAlpha, heatToGas } from '../../physics/gas-heat-transfer.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
+import * as det from '../../physics/det-math.js';
 
 const SEGMENTS = 10;
 /** `quirks.truncatedPi`: the flow velocity and the time step use 3.1415 (the iteration's heat flow Math.PI). */
@@ -22,10 +23,10 @@ const MAX_ROUGHNESS = 5e-2;
 export function frictionFactor(re: number, k: number): number {
   if (re < 1) return 0;
   let reBound = 1000;
-  for (let i = 0; i < 6; i++) reBound = Math.pow(16 * Math.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71), 2);
+  for (let i = 0; i < 6; i++) reBound = det.pow(16 * det.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71), 2);
   if (re <= reBound) return 64 / re;
   let la = 0.0515;
-  for (let i = 0; i < 6; i++) la = 0.25 / Math.pow(Math.log10(2.51 / re / Math.sqrt(la) + k / 3.71), 2);
+  for (let i = 0; i < 6; i++) la = 0.25 / det.pow(det.log10(2.51 / re / Math.sqrt(la) + k / 3.71), 2);
   return la;
 }
 
@@ -79,11 +80,11 @@ export class PipeT1 extends defineModel(
     if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
     const he = helium(this.pin, this.tin, this.gas);
-    const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * Math.pow(d, 2));
+    const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * det.pow(d, 2));
     const re = (v * d) / he.nue;
     if (this.surfaceRoughness >= MAX_ROUGHNESS) this.surfaceRoughness = MAX_ROUGHNESS;
     const zeta = (frictionFactor(re, this.surfaceRoughness) * this.length) / d;
-    this.pout = this.pin - (he.rho / 2) * Math.pow(v, 2) * zeta;
+    this.pout = this.pin - (he.rho / 2) * det.pow(v, 2) * zeta;
 
     this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
     this.tstatin = this.tin;

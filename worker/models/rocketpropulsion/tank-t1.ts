@@ -16,13 +16,14 @@ import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { helium, heliumState, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
 import { javaPowInt, javaPowSeries } from '../../physics/java-pow.js';
+import * as det from '../../physics/det-math.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
 const R_OX_VAPOUR = 90.372;
 /** Molar masses of helium and N2O4 [kg/mol]. */
 const M_HELIUM = 4.003e-3;
 const M_OXIDIZER = 92.011e-3;
-// OSK writes Math.pow(M, .5), which is the square root in Java and in V8.
+// OSK writes det.pow(M, .5), which is the square root in Java and in V8.
 const SQRT_M_HELIUM = Math.sqrt(M_HELIUM);
 const SQRT_M_OXIDIZER = Math.sqrt(M_OXIDIZER);
 /** Liquid oxidizer density ρ = C + D·T + E·T² [kg/m³]. */
@@ -227,7 +228,7 @@ function convection(
   let gr = G_LOAD * javaPowInt(len, 3) * (tw - t);
   gr = gr / ((javaPowInt(nue, 2) * (tw + t)) / 2);
   gr = Math.abs(gr);
-  const nu = c * Math.pow(gr * pr, exp);
+  const nu = c * det.pow(gr * pr, exp);
   const alpha = (nu * lambda) / len;
   return area * alpha * (tw - t);
 }
@@ -419,7 +420,7 @@ export class TankT1 extends defineModel({
     y[OX.gasV] = this.VTOX - this.VANFOX;
     for (const slot of [OX.liqT, OX.outerGasT, OX.outerLiqT, OX.sepGasT, OX.sepLiqT, OX.gasT]) y[slot] = tox;
     [this.AO, this.BO] = oxVapourCoefficients(tox);
-    this.PVO = Math.pow(10, this.AO / tox + this.BO) * MMHG_TO_PA;
+    this.PVO = det.pow(10, this.AO / tox + this.BO) * MMHG_TO_PA;
     this.MDO = (this.PVO * y[OX.gasV]) / (tox * R_OX_VAPOUR);
     y[OX.heMass] = ((y[OX.p] - this.PVO) * y[OX.gasV]) / (tox * R_HELIUM);
     this.MHEOXA = y[OX.heMass];
@@ -656,7 +657,7 @@ export class TankT1 extends defineModel({
     const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * javaPowInt(tLiq, 2);
     let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * javaPowInt(tLiq, 2);
     etaLiq = etaLiq - 1.40667e-6 * javaPowInt(tLiq, 3);
-    etaLiq = Math.pow(10, etaLiq);
+    etaLiq = det.pow(10, etaLiq);
     t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * javaPowInt(tLiq, 2);
     const prGas = (CP_HELIUM * he.eta) / he.lambda;
     const prLiq = (t.cpLiq * etaLiq) / lamLiq;
