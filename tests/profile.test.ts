@@ -70,6 +70,8 @@ const FLIPS: Partial<Record<QuirkName, FlipCase>> = {
   atmosphereStratosphere2256: { ...ENGINE_ON, steps: 1, sets: ['20_Engine.alt=20000'] },
   // The engine held at 80 %: the propellant runs out at ~470 s.
   tankDeliversWhenEmpty: { base: 'corrected', fixture: 'engine-on', steps: 240, sets: ['21_EngineController.controlRangeMin=0.8'] },
+  // Bottles at 240 and 255 bar: the split factor runs past 1 at step 2.
+  junctionSplitUnbounded: { ...ENGINE_ON, steps: 2, sets: ['00_HPBottle.ptotal=240', '01_HPBottle.ptotal=255'] },
   // Bottles at 40 bar fall below the regulators' 18.8 bar after ~40 s.
   regulatorAboveInletPressure: { ...ENGINE_ON, steps: 30, sets: ['00_HPBottle.ptotal=40', '01_HPBottle.ptotal=40'] },
   // Supply closed: both regulators deliver 8 bar, below the tank's 18 bar.

@@ -1,6 +1,6 @@
 /**
  * Tank blowdown mode (manual §11.8.4, never entered by the Java) under `corrected`, in the
- * engine-on burn. Rows T1–T4. Cost: ~5 s (five runs of the whole stage, 300–500 s).
+ * engine-on burn. Rows T1–T5. Cost: ~5 s (six runs of the whole stage, 300–500 s).
  */
 import { describe, expect, it } from 'vitest';
 import { blowdownFigures, closedSupply, loadFixture } from './checks/system.js';
@@ -66,5 +66,24 @@ describe('the engine held at 80 % until the propellant is gone (controlRangeMin 
       ['17_Tank', 'Tank: fuel exhausted down to the unusable residual; the outlet runs dry'],
       ['17_Tank', 'Tank: oxidizer exhausted down to the unusable residual; the outlet runs dry'],
     ]);
+  });
+});
+
+describe('bottles at different pressures (240 and 255 bar) behind the junction', () => {
+  const { sim, warnings } = loadFixture('engine-on', bottlesAt(240).slice(0, 1).concat(['01_HPBottle.ptotal=255']));
+  const p = (b: string) => (sim.read(b, 'ptotal') as number) / 1e5;
+  const early: number[] = [];
+  let spread = 0;
+  for (let i = 1; i <= 150; i++) {
+    sim.step();
+    if (i <= 5) early.push(sim.read('00_HPBottle', 'mftotal') as number);
+    // While the burn draws helium (the controller shuts down at 200 s; then each bottle warms on its own).
+    if (i >= 10 && i <= 95) spread = Math.max(spread, Math.abs(p('00_HPBottle') / p('01_HPBottle') - 1));
+  }
+  it('T5 the higher bottle feeds alone until the pressures meet, then they share the draw within 2 % of each other (a bottle cools as it delivers alone); no NaN, no warning', () => {
+    expect(early).toEqual([0, 0, 0, 0, 0]);
+    expect(spread).toBeLessThan(0.02);
+    expect(p('00_HPBottle')).toBeLessThan(235);
+    expect(warnings).toEqual([]);
   });
 });

@@ -37,6 +37,8 @@ export interface Quirks {
   readonly nusseltIntegerExponent: boolean;
   /** PipeT1, FilterT1, PRegT1: below Re 2300 Re is set to 1000, which makes Nu and the heat flow 0. */
   readonly laminarNoHeatTransfer: boolean;
+  /** JunctionT1: the split factor's secant is unbounded: inlets at different pressures drive it past 0 or 1 (negative demands, NaN). */
+  readonly junctionSplitUnbounded: boolean;
   /** SplitT1: both demands 0 with inflow gives NaN flows (0/0). */
   readonly splitNaNAtZeroDemand: boolean;
   /** TankT1: the first wall-mass rates start from M = 0 at t = −0.5 s. */
@@ -97,6 +99,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   truncatedPi: true,
   nusseltIntegerExponent: true,
   laminarNoHeatTransfer: true,
+  junctionSplitUnbounded: true,
   splitNaNAtZeroDemand: true,
   tankFirstWallRateFromZero: true,
   tankBlowdownNeverEnabled: true,

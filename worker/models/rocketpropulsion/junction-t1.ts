@@ -70,11 +70,14 @@ export class JunctionT1 extends defineModel({
       this.emit(l.fluid, 0.0, (this.pinLeft + this.pinRight) / 2, (this.tinLeft + this.tinRight) / 2);
       return STEP_OK;
     }
+    const checkValves = !this.ctx.quirks.junctionSplitUnbounded;
     if (this.mfinLeft === 0.0) {
+      if (checkValves && this.splitfactor === 0 && this.pinLeft > this.pinRight + PRESSURE_TOLERANCE_SCALE * this.ctx.epsrel) return this.reopen(0.5);
       this.emit(r.fluid, this.mfinRight, this.pinRight, this.tinRight);
       return STEP_OK;
     }
     if (this.mfinRight === 0.0) {
+      if (checkValves && this.splitfactor === 1 && this.pinRight > this.pinLeft + PRESSURE_TOLERANCE_SCALE * this.ctx.epsrel) return this.reopen(0.5);
       this.emit(l.fluid, this.mfinLeft, this.pinLeft, this.tinLeft);
       return STEP_OK;
     }
@@ -92,7 +95,8 @@ export class JunctionT1 extends defineModel({
           (this.hydrError * (this.splitfactor - this.oldsplitfactor)) / (this.oldhydrError - this.hydrError);
         this.oldhydrError = this.hydrError;
         this.oldsplitfactor = this.splitfactor;
-        this.splitfactor = next;
+        // A check valve per inlet: the lower one delivers nothing until the pressures meet.
+        this.splitfactor = checkValves ? Math.min(1, Math.max(0, next)) : next;
       }
       result = STEP_AGAIN;
     } else {
@@ -102,6 +106,15 @@ export class JunctionT1 extends defineModel({
     const t = (this.tinLeft * this.mfinLeft + this.tinRight * this.mfinRight) / mf;
     this.emit(l.fluid, mf, (this.pinLeft + this.pinRight) / 2, t);
     return result;
+  }
+
+  /** Both inlets at zero demand on one side while that side's pressure is higher: ask it to deliver again. */
+  private reopen(splitfactor: number): number {
+    this.oldsplitfactor = this.splitfactor;
+    this.oldhydrError = this.pinLeft - this.pinRight;
+    this.splitfactor = splitfactor;
+    this.startflag = 1;
+    return STEP_AGAIN;
   }
 
   private emit(fluid: string | null, mf: number, p: number, t: number): void {
