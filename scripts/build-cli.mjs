@@ -11,6 +11,10 @@ await build({
   target: 'node20',
   sourcemap: true,
   logLevel: 'warning',
+  // A run loads only what it uses: the sweep, queue, parquet, server and console stacks are
+  // dynamic imports, split into chunks of their own.
+  splitting: true,
+  chunkNames: 'chunk-[hash]',
   // ws's optional native helpers are not installed; ws falls back to JS. BullMQ (and its Redis
   // client) load from node_modules, only for a distributed sweep.
   external: ['bufferutil', 'utf-8-validate', 'bullmq', 'ioredis'],
