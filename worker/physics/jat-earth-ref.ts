@@ -85,32 +85,30 @@ export class JatTime {
   }
 }
 
-/** JAT's RotationMatrix(axis, angle): the frame rotation about x (1), y (2) or z (3). */
-export function rotation(axis: 1 | 2 | 3, angle: number): Mat3 {
+/** JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3). */
+function rotationInto(axis: 1 | 2 | 3, angle: number, r: Mat3): Mat3 {
   const c = Math.cos(angle);
   const s = Math.sin(angle);
   const ms = -1.0 * s;
-  const r = zeroMat3();
-  for (let i = 0; i < 3; i++) r[i]![i] = c;
+  const [r0, r1, r2] = r;
   if (axis === 1) {
-    r[0]![0] = 1.0;
-    r[1]![2] = s;
-    r[2]![1] = ms;
+    r0[0] = 1.0, r0[1] = 0, r0[2] = 0;
+    r1[0] = 0, r1[1] = c, r1[2] = s;
+    r2[0] = 0, r2[1] = ms, r2[2] = c;
   } else if (axis === 2) {
-    r[1]![1] = 1.0;
-    r[0]![2] = ms;
-    r[2]![0] = s;
+    r0[0] = c, r0[1] = 0, r0[2] = ms;
+    r1[0] = 0, r1[1] = 1.0, r1[2] = 0;
+    r2[0] = s, r2[1] = 0, r2[2] = c;
   } else {
-    r[2]![2] = 1.0;
-    r[0]![1] = s;
-    r[1]![0] = ms;
+    r0[0] = c, r0[1] = s, r0[2] = 0;
+    r1[0] = ms, r1[1] = c, r1[2] = 0;
+    r2[0] = 0, r2[1] = 0, r2[2] = 1.0;
   }
   return r;
 }
 
-/** JAT's Matrix.times: each element summed from 0 in k order. */
-export function jatMatMul(a: Mat3, b: Mat3): Mat3 {
-  const r = zeroMat3();
+/** JAT's Matrix.times into `r` (not `a` or `b`): each element summed from 0 in k order. */
+function jatMatMulInto(a: Mat3, b: Mat3, r: Mat3): Mat3 {
   for (let j = 0; j < 3; j++) {
     for (let i = 0; i < 3; i++) {
       const ai = a[i]!;
@@ -123,7 +121,7 @@ export function jatMatMul(a: Mat3, b: Mat3): Mat3 {
 }
 
 /** IAU 1980 nutation series, 106 terms: multipliers of l, l′, F, D, Ω, then dψ, dψ·T, dε, dε·T in 0.1 mas. */
-const NUTATION_TERMS: readonly (readonly number[])[] = [
+const NUTATION_ROWS: readonly (readonly number[])[] = [
   [0, 0, 0, 0, 1, -1719960, -1742, 920250, 89],
   [0, 0, 0, 0, 2, 20620, 2, -8950, 5],
   [-2, 0, 2, 0, 1, 460, 0, -240, 0],
@@ -232,6 +230,10 @@ const NUTATION_TERMS: readonly (readonly number[])[] = [
   [0, 1, 0, 1, 0, 10, 0, 0, 0],
 ];
 
+const NUTATION_WIDTH = 9;
+/** The series flat, for a loop without per-row array loads. */
+const NUTATION_TERMS = Float64Array.from(NUTATION_ROWS.flat());
+
 /** The times a JatEarthRef needs (a JatTime qualifies). */
 export interface JatEpoch {
   readonly MJD_UT1: number;
@@ -241,6 +243,8 @@ export interface JatEpoch {
 /**
  * jat.spacetime.EarthRef without ephemerides. Field names as in JAT: dpsi, deps [rad] and Om
  * (the Moon's node, rad) are left from the last nutation evaluation, as the traces show them.
+ * The matrices are written into buffers the object owns (a step allocates none); a returned
+ * matrix is valid until the next call.
  */
 export class JatEarthRef {
   use_moon = false;
@@ -250,6 +254,18 @@ export class JatEarthRef {
   Om = 0;
   x_pole = 0.0;
   y_pole = 0.0;
+  /** The TT date of the last nutation evaluation (the nutation matrix and GAST share it). */
+  private nutatedAt = NaN;
+  private readonly rotA = zeroMat3();
+  private readonly rotB = zeroMat3();
+  private readonly rotC = zeroMat3();
+  private readonly part = zeroMat3();
+  private readonly prec = zeroMat3();
+  private readonly nut = zeroMat3();
+  private readonly pole = zeroMat3();
+  private readonly tod = zeroMat3();
+  private readonly poleGha = zeroMat3();
+  private readonly ecef = zeroMat3();
 
   /** As JAT's constructor, which evaluates the matrix once for the given epoch. */
   constructor(epoch: JatEpoch) {
@@ -269,11 +285,13 @@ export class JatEarthRef {
     const zeta = ((2306.2181 + (1.39656 - 1.39e-4 * t) * t + ((0.30188 - 3.44e-4 * t) + 0.017998 * dt) * dt) * dt) / arcs;
     const z = zeta + (((0.7928 + 4.11e-4 * t) + 2.05e-4 * dt) * dt * dt) / arcs;
     const theta = ((2004.3109 - (0.8533 + 2.17e-4 * t) * t - ((0.42665 + 2.17e-4 * t) + 0.041833 * dt) * dt) * dt) / arcs;
-    return jatMatMul(rotation(3, -z), jatMatMul(rotation(2, theta), rotation(3, -zeta)));
+    const inner = jatMatMulInto(rotationInto(2, theta, this.rotB), rotationInto(3, -zeta, this.rotC), this.part);
+    return jatMatMulInto(rotationInto(3, -z, this.rotA), inner, this.prec);
   }
 
   /** Sets dpsi, deps and Om for the epoch (IAU 1980 theory, IERS 1996 node). */
   nutAngles(mjdTt: number): void {
+    if (mjdTt === this.nutatedAt) return;
     const t = (mjdTt - MJD_J2000) / 36525.0;
     const t2 = t * t;
     const t3 = t2 * t;
@@ -281,23 +299,26 @@ export class JatEarthRef {
     const lp = modulo(1287099.804 + 1.29596581224e8 * t - 0.577 * t2 - 0.012 * t3, REV);
     const f = modulo(335778.877 + 1.739527263137e9 * t - 13.257 * t2 + 0.011 * t3, REV);
     const d = modulo(1072261.307 + 1.602961601328e9 * t - 6.891 * t2 + 0.019 * t3, REV);
-    this.Om = modulo(450160.0 - 6962890.2665 * t + 7.4722 * t2 + 0.007702 * t3 - 5.939e-5 * t3 * t, REV);
-    this.deps = 0.0;
-    this.dpsi = 0.0;
-    for (const c of NUTATION_TERMS) {
-      const arg = (c[0]! * l + c[1]! * lp + c[2]! * f + c[3]! * d + c[4]! * this.Om) * ARCSEC2RAD;
-      this.dpsi += (c[5]! + c[6]! * t) * Math.sin(arg);
-      this.deps += (c[7]! + c[8]! * t) * Math.cos(arg);
+    const om = modulo(450160.0 - 6962890.2665 * t + 7.4722 * t2 + 0.007702 * t3 - 5.939e-5 * t3 * t, REV);
+    let deps = 0.0;
+    let dpsi = 0.0;
+    const c = NUTATION_TERMS;
+    for (let i = 0; i < c.length; i += NUTATION_WIDTH) {
+      const arg = (c[i]! * l + c[i + 1]! * lp + c[i + 2]! * f + c[i + 3]! * d + c[i + 4]! * om) * ARCSEC2RAD;
+      dpsi += (c[i + 5]! + c[i + 6]! * t) * Math.sin(arg);
+      deps += (c[i + 7]! + c[i + 8]! * t) * Math.cos(arg);
     }
-    this.dpsi = 1.0e-5 * this.dpsi * ARCSEC2RAD;
-    this.deps = 1.0e-5 * this.deps * ARCSEC2RAD;
-    this.Om = this.Om * ARCSEC2RAD;
+    this.dpsi = 1.0e-5 * dpsi * ARCSEC2RAD;
+    this.deps = 1.0e-5 * deps * ARCSEC2RAD;
+    this.Om = om * ARCSEC2RAD;
+    this.nutatedAt = mjdTt;
   }
 
   nutMatrix(mjdTt: number): Mat3 {
     const eps = this.meanObliquity(mjdTt);
     this.nutAngles(mjdTt);
-    return jatMatMul(rotation(1, -eps - this.deps), jatMatMul(rotation(3, -this.dpsi), rotation(1, eps)));
+    const inner = jatMatMulInto(rotationInto(3, -this.dpsi, this.rotB), rotationInto(1, eps, this.rotC), this.part);
+    return jatMatMulInto(rotationInto(1, -eps - this.deps, this.rotA), inner, this.nut);
   }
 
   /** Equation of the equinoxes [rad] with JAT's two Ω terms ("Astro Almanac 96 modified"). */
@@ -327,18 +348,18 @@ export class JatEarthRef {
   }
 
   poleMatrix(): Mat3 {
-    return jatMatMul(rotation(2, -this.x_pole), rotation(1, -this.y_pole));
+    return jatMatMulInto(rotationInto(2, -this.x_pole, this.rotA), rotationInto(1, -this.y_pole, this.rotB), this.pole);
   }
 
   trueOfDate(mjdTt: number): Mat3 {
     const p = this.precMatrix(mjdTt);
-    return jatMatMul(this.nutMatrix(mjdTt), p);
+    return jatMatMulInto(this.nutMatrix(mjdTt), p, this.tod);
   }
 
-  /** The ECI (J2000) → ECEF matrix for the epoch. */
+  /** The ECI (J2000) → ECEF matrix for the epoch (the object's own buffer). */
   eci2ecef(epoch: JatEpoch): Mat3 {
     const tod = this.trueOfDate(epoch.MJD_TT);
-    const gha = rotation(3, this.gast(epoch.MJD_UT1, epoch.MJD_TT));
-    return jatMatMul(jatMatMul(this.poleMatrix(), gha), tod);
+    const gha = rotationInto(3, this.gast(epoch.MJD_UT1, epoch.MJD_TT), this.rotC);
+    return jatMatMulInto(jatMatMulInto(this.poleMatrix(), gha, this.poleGha), tod, this.ecef);
   }
 }
