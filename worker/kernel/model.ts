@@ -233,11 +233,15 @@ export function defineModel<const V extends VariableSpecs, const P extends PortS
   return Defined as unknown as DefinedModel<V, P, B>;
 }
 
-/** A fresh initial value: arrays are new per instance (the kernel may share them by reference). */
+/**
+ * A fresh initial value: arrays are new per instance (the kernel may share them by reference),
+ * and packed: V8 boxes each element read from a holey array (`new Array(n).fill(0)`).
+ */
 export function initialValue(spec: VariableSpec): unknown {
   const v = spec.initial;
   if (spec.type === 'double[]' || spec.type === 'int[]') {
-    return Array.isArray(v) ? [...v] : new Array<number>(spec.length ?? 0).fill(typeof v === 'number' ? v : 0);
+    const fill = typeof v === 'number' ? v : 0;
+    return Array.isArray(v) ? [...v] : Array.from({ length: spec.length ?? 0 }, () => fill);
   }
   if (v !== undefined) return v;
   if (spec.type === 'String') return null;

@@ -79,7 +79,7 @@ export class JatGravityModel {
     this.R_ref = grv.refDistance + offset;
     checkJatGravitySize(n_desired, m_desired, grv);
     // JAT reads into a (Degree+1)² table, then keeps only its first Degree rows and Order columns.
-    this.CS = Array.from({ length: grv.degree }, () => new Array<number>(grv.order).fill(0));
+    this.CS = Array.from({ length: grv.degree }, () => Array.from({ length: grv.order }, () => 0));
     this.CS[0]![0] = 1.0;
     for (const k of grv.coefficients) {
       const f = grv.normalized ? jatNormFactor(k.n, k.m) : 1.0;
@@ -87,8 +87,9 @@ export class JatGravityModel {
       if (k.m > 0) setIfInside(this.CS, k.m - 1, k.n, f * k.s);
     }
     const dim = n_desired + 2;
-    this.V = Array.from({ length: dim }, () => new Array<number>(dim).fill(0));
-    this.W = Array.from({ length: dim }, () => new Array<number>(dim).fill(0));
+    // Packed rows (not `new Array(dim).fill(0)`): V8 boxes every element read from a holey array.
+    this.V = Array.from({ length: dim }, () => Array.from({ length: dim }, () => 0));
+    this.W = Array.from({ length: dim }, () => Array.from({ length: dim }, () => 0));
   }
 
   /** Fills V and W for the Earth-fixed position E·r (M&G eq. 3.29–3.31). */
