@@ -160,12 +160,18 @@ export function javaPowInt(x: number, n: number): number {
   if (n === 0) return 1;
   if (n === 1) return x;
   if (n === 2) return x * x;
+  // twoProd written out (and x split once): a call would box its doubles.
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
   let hi = x;
   let lo = 0;
   for (let k = 1; k < n; k++) {
-    twoProd(hi, x);
-    const p = R[0];
-    const e = R[1] + lo * x;
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
     hi = p + e;
     lo = e - (hi - p);
   }
@@ -179,21 +185,58 @@ export function javaPowInt(x: number, n: number): number {
  * which yields the same roundings as computing every power afresh.
  */
 export function javaPowSeries(c: readonly number[], x: number): number {
-  let s = 0;
+  const n = c.length;
+  if (n === 0) return 0;
+  let s = 0 + c[0]! * 1;
+  if (n === 1) return s;
+  s = s + c[1]! * x;
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
   let hi = x;
   let lo = 0;
-  for (let i = 0; i < c.length; i++) {
-    if (i === 0) s = s + c[0]! * 1;
-    else if (i === 1) s = s + c[1]! * x;
-    else {
-      twoProd(hi, x);
-      const p = R[0];
-      const e = R[1] + lo * x;
-      hi = p + e;
-      lo = e - (hi - p);
-      s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
-    }
+  for (let i = 2; i < n; i++) {
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
+    hi = p + e;
+    lo = e - (hi - p);
+    s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
   }
+  return s;
+}
+
+/**
+ * out[i] = x^i for i = 0 … n, the powers javaPowSeries uses (each correctly rounded, as javaPowInt
+ * gives it: x·x for i = 2 is the carried product rounded once), so that several polynomials in x
+ * or several powers of it share one evaluation.
+ */
+export function javaPowers(x: number, n: number, out: Float64Array): void {
+  out[0] = 1;
+  if (n >= 1) out[1] = x;
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
+  let hi = x;
+  let lo = 0;
+  for (let i = 2; i <= n; i++) {
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
+    hi = p + e;
+    lo = e - (hi - p);
+    out[i] = Number.isFinite(hi) ? hi : Math.pow(x, i);
+  }
+}
+
+/** Σ c[i]·x^i in index order from javaPowers' table of x (javaPowSeries with the powers given). */
+export function seriesOfPowers(c: readonly number[], powers: Float64Array): number {
+  let s = 0;
+  for (let i = 0; i < c.length; i++) s = s + c[i]! * powers[i]!;
   return s;
 }
 

@@ -15,7 +15,7 @@ import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_ERROR, STEP_OK,
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { helium, heliumState, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
-import { javaPowInt, javaPowSeries } from '../../physics/java-pow.js';
+import { javaPowInt, javaPowSeries, javaPowers, seriesOfPowers } from '../../physics/java-pow.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
 const R_OX_VAPOUR = 90.372;
@@ -96,36 +96,81 @@ class CompartmentTerms {
   /** Gas constant of the gas phase [J/(kg·K)] and its total heat capacity m·cv [J/K] (oxidizer side only). */
   rGas = 0;
   cvGasTotal = 0;
+  /** What the free convection needs: the characteristic length [m], ν [m²/s], Pr and λ [W/(m·K)] of gas and liquid. */
+  charLen = 0;
+  nueGas = 0;
+  prGas = 0;
+  lamGas = 0;
+  nueLiq = 0;
+  prLiq = 0;
+  lamLiq = 0;
 }
 
-function wettedAreas(t: CompartmentTerms, level: number, outer: number[], sep: number[], free: number[], outerTotal: number, sepTotal: number): void {
-  t.outerLiqArea = powerSeries(outer, level);
-  t.sepLiqArea = powerSeries(sep, level);
-  t.freeSurface = powerSeries(free, level);
-  t.outerGasArea = outerTotal - t.outerLiqArea;
-  t.sepGasArea = sepTotal - t.sepLiqArea;
+/*
+ * Scratch of the derivative. The hot path passes no doubles as arguments and returns none from
+ * functions V8 does not inline: each of those would be a new heap number.
+ */
+/** Powers 0…7 of the liquid level. */
+const LEVEL_POWERS = new Float64Array(8);
+/** Powers 0…4 of the liquid temperature. */
+const LIQUID_T_POWERS = new Float64Array(5);
+/** The five convection surfaces: outer wall–gas, outer wall–liquid, separation wall–gas, separation wall–liquid, liquid–gas. */
+const SURFACES = 5;
+const SURFACE_IN_LIQUID = [false, true, false, true, false];
+const SURFACE_AREA = new Float64Array(SURFACES);
+const SURFACE_T = new Float64Array(SURFACES);
+const FLUID_T = new Float64Array(SURFACES);
+
+/** The liquid-wetted areas at the level whose powers are in LEVEL_POWERS. */
+function wettedAreas(t: CompartmentTerms, outer: number[], sep: number[], free: number[]): void {
+  t.outerLiqArea = seriesOfPowers(outer, LEVEL_POWERS);
+  t.sepLiqArea = seriesOfPowers(sep, LEVEL_POWERS);
+  t.freeSurface = seriesOfPowers(free, LEVEL_POWERS);
 }
 
-/** The five free-convection heat flows of a compartment (walls → gas and liquid, liquid → gas). */
-function heatFlows(
-  t: CompartmentTerms,
-  y: ArrayLike<number>,
-  s: StateSlots,
-  len: number,
-  nueGas: number,
-  prGas: number,
-  lamGas: number,
-  nueLiq: number,
-  prLiq: number,
-  lamLiq: number,
-): void {
+/**
+ * The five free-convection heat flows of a compartment (walls → gas and liquid, liquid → gas),
+ * each from a surface at tw into a fluid at t [W]:
+ * Gr = |g·L³·(tw − t) / (ν²·(tw + t)/2)|, Nu = c·(Gr·Pr)^exp, α = Nu·λ/L, Q = area·α·(tw − t).
+ */
+function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): void {
   const tGas = y[s.gasT]!;
   const tLiq = y[s.liqT]!;
-  t.qOuterGas = convection(t.outerGasArea, len, y[s.outerGasT]!, tGas, nueGas, prGas, lamGas, NU_WALL_C, NU_WALL_EXP);
-  t.qOuterLiq = convection(t.outerLiqArea, len, y[s.outerLiqT]!, tLiq, nueLiq, prLiq, lamLiq, NU_WALL_C, NU_WALL_EXP);
-  t.qSepGas = convection(t.sepGasArea, len, y[s.sepGasT]!, tGas, nueGas, prGas, lamGas, NU_WALL_C, NU_WALL_EXP);
-  t.qSepLiq = convection(t.sepLiqArea, len, y[s.sepLiqT]!, tLiq, nueLiq, prLiq, lamLiq, NU_WALL_C, NU_WALL_EXP);
-  t.qLiqGas = convection(t.freeSurface, len, tLiq, tGas, nueGas, prGas, lamGas, NU_LG_C, NU_LG_EXP);
+  const len = t.charLen;
+  const len3 = javaPowInt(len, 3);
+  const nueGas2 = t.nueGas * t.nueGas;
+  const nueLiq2 = t.nueLiq * t.nueLiq;
+  SURFACE_AREA[0] = t.outerGasArea;
+  SURFACE_T[0] = y[s.outerGasT]!;
+  FLUID_T[0] = tGas;
+  SURFACE_AREA[1] = t.outerLiqArea;
+  SURFACE_T[1] = y[s.outerLiqT]!;
+  FLUID_T[1] = tLiq;
+  SURFACE_AREA[2] = t.sepGasArea;
+  SURFACE_T[2] = y[s.sepGasT]!;
+  FLUID_T[2] = tGas;
+  SURFACE_AREA[3] = t.sepLiqArea;
+  SURFACE_T[3] = y[s.sepLiqT]!;
+  FLUID_T[3] = tLiq;
+  SURFACE_AREA[4] = t.freeSurface;
+  SURFACE_T[4] = tLiq;
+  FLUID_T[4] = tGas;
+  for (let k = 0; k < SURFACES; k++) {
+    const inLiquid = SURFACE_IN_LIQUID[k]!;
+    const tw = SURFACE_T[k]!;
+    const tf = FLUID_T[k]!;
+    let gr = G_LOAD * len3 * (tw - tf);
+    gr = gr / (((inLiquid ? nueLiq2 : nueGas2) * (tw + tf)) / 2);
+    gr = Math.abs(gr);
+    const nu = k === 4 ? NU_LG_C * Math.pow(gr * t.prGas, NU_LG_EXP) : NU_WALL_C * Math.pow(gr * (inLiquid ? t.prLiq : t.prGas), NU_WALL_EXP);
+    const alpha = (nu * (inLiquid ? t.lamLiq : t.lamGas)) / len;
+    const q = SURFACE_AREA[k]! * alpha * (tw - tf);
+    if (k === 0) t.qOuterGas = q;
+    else if (k === 1) t.qOuterLiq = q;
+    else if (k === 2) t.qSepGas = q;
+    else if (k === 3) t.qSepLiq = q;
+    else t.qLiqGas = q;
+  }
 }
 
 /**
@@ -189,8 +234,9 @@ function oxVapourCoefficients(t: number): [number, number] {
   return [-1741.348, 8.814];
 }
 
+// Java's Math.pow(x, 2) is x·x (javaPowInt's n = 2), written so below.
 function oxLiquidDensity(t: number): number {
-  return 2066.0 + RHO_OX_D * t + RHO_OX_E * javaPowInt(t, 2);
+  return 2066.0 + RHO_OX_D * t + RHO_OX_E * (t * t);
 }
 
 function fuLiquidDensity(t: number): number {
@@ -205,29 +251,6 @@ const NU_WALL_C = 0.098;
 const NU_WALL_EXP = 0.345;
 const NU_LG_C = 0.14;
 const NU_LG_EXP = 0.333;
-
-/**
- * Free-convection heat flow from a surface at tw into a fluid at t [W]:
- * Gr = |g·L³·(tw − t) / (ν²·(tw + t)/2)|, Nu = c·(Gr·Pr)^exp, α = Nu·λ/L, Q = area·α·(tw − t).
- */
-function convection(
-  area: number,
-  len: number,
-  tw: number,
-  t: number,
-  nue: number,
-  pr: number,
-  lambda: number,
-  c: number,
-  exp: number,
-): number {
-  let gr = G_LOAD * javaPowInt(len, 3) * (tw - t);
-  gr = gr / ((javaPowInt(nue, 2) * (tw + t)) / 2);
-  gr = Math.abs(gr);
-  const nu = c * Math.pow(gr * pr, exp);
-  const alpha = (nu * lambda) / len;
-  return area * alpha * (tw - t);
-}
 
 /**
  * Temperature rate of a gas-side wall piece of mass m: loses q, and gains the warmer wall
@@ -578,16 +601,22 @@ export class TankT1 extends defineModel({
     t.rhoLiq = oxLiquidDensity(y[OX.liqT]!);
     t.vLiq = y[OX.liqMass]! / t.rhoLiq;
     const level = powerSeries(this.oxLevel, t.vLiq);
-    if (level > this.HGOX) wettedAreas(t, level, this.oxCOutWSfc, this.oxCSepWSfc, this.oxSfc, this.FAWO, this.FTWO);
-    else wettedAreas(t, level, this.oxCOutWSfc2, this.oxCSepWSfc2, this.oxSfc2, this.FAWO, this.FTWO);
+    javaPowers(level, N_COEFF - 1, LEVEL_POWERS);
+    if (level > this.HGOX) wettedAreas(t, this.oxCOutWSfc, this.oxCSepWSfc, this.oxSfc);
+    else wettedAreas(t, this.oxCOutWSfc2, this.oxCSepWSfc2, this.oxSfc2);
+    t.outerGasArea = this.FAWO - t.outerLiqArea;
+    t.sepGasArea = this.FTWO - t.sepLiqArea;
   }
 
   private fuelGeometry(t: CompartmentTerms, y: ArrayLike<number>): void {
     t.rhoLiq = fuLiquidDensity(y[FU.liqT]!);
     t.vLiq = y[FU.liqMass]! / t.rhoLiq;
     const level = powerSeries(this.fuLevel, t.vLiq);
-    if (level > this.HGBR) wettedAreas(t, level, this.fuCOutWSfc, this.fuCSepWSfc, this.fuSfc, this.FAWB, this.FTWB);
-    else wettedAreas(t, level, this.fuCOutWSfc2, this.fuCSepWSfc2, this.fuSfc2, this.FAWB, this.FTWB);
+    javaPowers(level, N_COEFF - 1, LEVEL_POWERS);
+    if (level > this.HGBR) wettedAreas(t, this.fuCOutWSfc, this.fuCSepWSfc, this.fuSfc);
+    else wettedAreas(t, this.fuCOutWSfc2, this.fuCSepWSfc2, this.fuSfc2);
+    t.outerGasArea = this.FAWB - t.outerLiqArea;
+    t.sepGasArea = this.FTWB - t.sepLiqArea;
   }
 
   /** Oxidizer side: properties of the gas (helium + N2O4 vapour) and of the liquid, then the heat flows. */
@@ -611,40 +640,58 @@ export class TankT1 extends defineModel({
 
     // Transport properties.
     const etaVapour = (-1.241265 + 8.57137e-3 * tGas) * 1e-5;
-    let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * javaPowInt(tLiq, 2);
-    etaLiq = etaLiq - 3.234e-10 * javaPowInt(tLiq, 3) + 1.966e-13 * javaPowInt(tLiq, 4);
+    const tl = LIQUID_T_POWERS;
+    javaPowers(tLiq, 4, tl);
+    const tLiq2 = tLiq * tLiq;
+    let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * tLiq2;
+    etaLiq = etaLiq - 3.234e-10 * tl[3]! + 1.966e-13 * tl[4]!;
     const he = helium(pHe, tGas, this.heOx);
     let etaGas = he.eta * xHe * SQRT_M_HELIUM;
     etaGas = etaGas + etaVapour * xOx * SQRT_M_OXIDIZER;
     etaGas = etaGas / (xHe * SQRT_M_HELIUM + xOx * SQRT_M_OXIDIZER);
-    const lamLiq = -0.13791 + 2.3304e-3 * tLiq - 4.7897e-6 * javaPowInt(tLiq, 2);
+    const lamLiq = -0.13791 + 2.3304e-3 * tLiq - 4.7897e-6 * tLiq2;
     const lamVapour = 0.08223 - 2.026e-4 * tGas;
     const lamGas = lamVapour * xOx + he.lambda * xHe;
 
     // Heat capacities and Prandtl numbers.
-    let cpLiq = -1.78232e4 + 1.9312e2 * tLiq - 0.65038 * javaPowInt(tLiq, 2);
-    cpLiq = cpLiq + 7.4106e-4 * javaPowInt(tLiq, 3);
+    let cpLiq = -1.78232e4 + 1.9312e2 * tLiq - 0.65038 * tLiq2;
+    cpLiq = cpLiq + 7.4106e-4 * tl[3]!;
     t.cpLiq = cpLiq;
-    const cpVapour = 361.7617 + 2.035667 * tGas - 1.248147e-3 * javaPowInt(tGas, 2);
+    const cpVapour = 361.7617 + 2.035667 * tGas - 1.248147e-3 * (tGas * tGas);
     t.cvGasTotal = mdo * (cpVapour - R_OX_VAPOUR) + mHe * CV_HELIUM;
     const cpGas = (CP_HELIUM * mHe + cpVapour * mdo) / (mHe + mdo);
     const prGas = (cpGas * etaGas) / lamGas;
     const prLiq = (cpLiq * etaLiq) / lamLiq;
-    heatFlows(t, y, OX, this.CHARMO, etaGas / rhoGas, prGas, lamGas, etaLiq / t.rhoLiq, prLiq, lamLiq);
+    t.charLen = this.CHARMO;
+    t.nueGas = etaGas / rhoGas;
+    t.prGas = prGas;
+    t.lamGas = lamGas;
+    t.nueLiq = etaLiq / t.rhoLiq;
+    t.prLiq = prLiq;
+    t.lamLiq = lamLiq;
+    heatFlows(t, y, OX);
   }
 
   /** Fuel side: properties of the helium and of the liquid, then the heat flows. */
   private fuelHeatFlows(t: CompartmentTerms, y: ArrayLike<number>): void {
     const tLiq = y[FU.liqT]!;
     const he = helium(y[FU.p]!, y[FU.gasT]!, this.heFu);
-    const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * javaPowInt(tLiq, 2);
-    let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * javaPowInt(tLiq, 2);
+    const tLiq2 = tLiq * tLiq;
+    const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * tLiq2;
+    let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * tLiq2;
     etaLiq = etaLiq - 1.40667e-6 * javaPowInt(tLiq, 3);
     etaLiq = Math.pow(10, etaLiq);
-    t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * javaPowInt(tLiq, 2);
+    t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * tLiq2;
     const prGas = (CP_HELIUM * he.eta) / he.lambda;
     const prLiq = (t.cpLiq * etaLiq) / lamLiq;
-    heatFlows(t, y, FU, this.CHARMB, he.nue, prGas, he.lambda, etaLiq / t.rhoLiq, prLiq, lamLiq);
+    t.charLen = this.CHARMB;
+    t.nueGas = he.nue;
+    t.prGas = prGas;
+    t.lamGas = he.lambda;
+    t.nueLiq = etaLiq / t.rhoLiq;
+    t.prLiq = prLiq;
+    t.lamLiq = lamLiq;
+    heatFlows(t, y, FU);
   }
 
   /**
@@ -683,7 +730,8 @@ export class TankT1 extends defineModel({
     const hIn = CP_HELIUM * this.THEINO;
     const vOut = (-1 * f[OX.liqMass]!) / t.rhoLiq;
     const sumGas = heatIntoGas(t);
-    const lO = hIn - tGas * CV_HELIUM + (ko * p * y[OX.gasV]! * R_HELIUM) / javaPowInt(t.rGas * (mHe + mdo), 2);
+    const mr = t.rGas * (mHe + mdo);
+    const lO = hIn - tGas * CV_HELIUM + (ko * p * y[OX.gasV]! * R_HELIUM) / (mr * mr);
     f[OX.liqT] = heatIntoLiquid(t) / (y[OX.liqMass]! * t.cpLiq);
     f[OX.gasV] = vOut + (t.vLiq * f[OX.liqT]! * (RHO_OX_D + 2 * RHO_OX_E * y[OX.liqT]!)) / t.rhoLiq;
     const dV = f[OX.gasV]!;
