@@ -13,6 +13,7 @@ import { TableWriter, type TableColumn, type TablePosition } from './table-write
 import type { InstanceRegistry, SimState, SimulationApi, TableColumnInfo, TelemetryFrame } from './simulation-types.js';
 import type { SimConfig } from './config.js';
 import { TelemetryLayout, addListener } from './telemetry-layout.js';
+import { compileFiniteCheck } from './field-reads.js';
 import { CORRECTED_PROFILE, type PhysicsName, type SimulationProfile } from './profile.js';
 
 export const PROGRAM_NAME = 'osk-web 0.1.0 (OpenSimKit 3.7 compatible)';
@@ -72,6 +73,9 @@ export class Simulation implements SimulationApi {
   private readonly tableListeners: ((chunk: string) => void)[] = [];
   private readonly boundaryListeners: (() => void)[] = [];
   private readonly finiteChecks: FiniteCheck[];
+  /** The logged doubles no model probe covers (ports, the kernel), and their check. */
+  private readonly otherLogged: readonly LoggedColumn[];
+  private readonly otherLoggedCheck: () => number;
   private readonly logged: readonly LoggedColumn[];
   private readonly layout: TelemetryLayout;
   /**
@@ -99,6 +103,8 @@ export class Simulation implements SimulationApi {
     this.frameValues = new Float64Array(this.logged.length);
     this.lastFiniteValues = new Float64Array(this.logged.length);
     this.finiteChecks = collectFiniteChecks(this.system.models);
+    this.otherLogged = this.logged.filter((c) => c.spec.type === 'double' && !probedByModel(c, this.system.models));
+    this.otherLoggedCheck = compileFiniteCheck(this.otherLogged);
 
     const lo = config.logOutput;
     const k = this.system.kernel;
@@ -313,10 +319,8 @@ export class Simulation implements SimulationApi {
       const what = c.probe(c.model);
       if (what !== null) return { model: c.model.name, what };
     }
-    for (const c of this.logged) {
-      if (c.spec.type === 'double' && !Number.isFinite(c.target[c.variable])) return { model: c.model, what: c.variable };
-    }
-    return null;
+    const i = this.otherLoggedCheck();
+    return i < 0 ? null : { model: this.otherLogged[i]!.model, what: this.otherLogged[i]!.variable };
   }
 
   private valueOf(model: string, what: string): unknown {
@@ -374,6 +378,12 @@ function finiteProbe(cls: ModelClass): FiniteProbe {
   probe = new Function('m', body.join('\n')) as FiniteProbe;
   probes.set(cls, probe);
   return probe;
+}
+
+/** A logged double of a model that its class probe checks (a declared double variable). */
+function probedByModel(c: LoggedColumn, models: readonly Model[]): boolean {
+  const model = models.find((m) => (m as object) === c.target);
+  return model !== undefined && (model.constructor as ModelClass).descriptor.variables[c.variable]?.type === 'double';
 }
 
 function collectFiniteChecks(models: readonly Model[]): FiniteCheck[] {

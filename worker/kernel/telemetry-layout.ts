@@ -6,6 +6,7 @@
 import type { VarType } from './model.js';
 import type { InstanceRegistry, TableColumnInfo } from './simulation-types.js';
 import { own } from './values.js';
+import { compileFrameReader } from './field-reads.js';
 
 /** The variable types a frame can carry (as doubles; booleans as 0/1). */
 export const NUMERIC_TYPES: ReadonlySet<VarType> = new Set(['double', 'int', 'long', 'boolean']);
@@ -19,6 +20,7 @@ export interface ColumnSource {
 export class TelemetryLayout {
   private readonly sources: ColumnSource[];
   private _columns: readonly TableColumnInfo[];
+  private reader: (out: Float64Array) => void;
   private readonly listeners: ((columns: readonly TableColumnInfo[]) => void)[] = [];
 
   constructor(
@@ -27,6 +29,11 @@ export class TelemetryLayout {
   ) {
     this.sources = [...logged];
     this._columns = logged.map((s) => s.column);
+    this.reader = this.compileReader();
+  }
+
+  private compileReader(): (out: Float64Array) => void {
+    return compileFrameReader(this.sources.map((s) => ({ target: s.target, variable: s.column.variable })));
   }
 
   get columns(): readonly TableColumnInfo[] {
@@ -48,6 +55,7 @@ export class TelemetryLayout {
     this.sources.push({ column, target: inst.target as Record<string, unknown> });
     // A new array: holders of the old one keep a consistent (older) layout.
     this._columns = [...this._columns, column];
+    this.reader = this.compileReader();
     for (const l of this.listeners) l(this._columns);
     return column;
   }
@@ -58,8 +66,7 @@ export class TelemetryLayout {
 
   /** Writes the current value of every column; `values` has one slot per column. */
   read(values: Float64Array): void {
-    const s = this.sources;
-    for (let i = 0; i < s.length; i++) values[i] = toFrameNumber(s[i]!.target[s[i]!.column.variable]);
+    this.reader(values);
   }
 }
 
@@ -70,8 +77,4 @@ export function addListener<T>(list: T[], item: T): () => void {
     const i = list.indexOf(item);
     if (i >= 0) list.splice(i, 1);
   };
-}
-
-export function toFrameNumber(v: unknown): number {
-  return typeof v === 'number' ? v : typeof v === 'boolean' ? (v ? 1 : 0) : NaN;
 }
