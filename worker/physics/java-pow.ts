@@ -124,11 +124,14 @@ for (let j = 0; j < EXP_TABLE_SIZE; j++) {
 }
 
 /**
- * R = exp(ah + al) for |ah| ≤ MAX_EXP_ARG: exp(z) = 2^(k/64)·exp(r) with |r| ≤ ln2/128, the
- * power of two from the table, exp(r) − 1 = r + r²/2 (double-double) + r³·(…) (double). About
- * 2^-75 relative, far inside what the final rounding needs.
+ * R = exp(R[0] + R[1]) for |R[0]| ≤ MAX_EXP_ARG: exp(z) = 2^(k/64)·exp(r) with |r| ≤ ln2/128,
+ * the power of two from the table, exp(r) − 1 = r + r²/2 (double-double) + r³·(…) (double). About
+ * 2^-75 relative, far inside what the final rounding needs. The argument comes in R, not as
+ * parameters: a call that V8 does not inline would box them.
  */
-function ddExp(ah: number, al: number): void {
+function ddExp(): void {
+  const ah = R[0]!;
+  const al = R[1]!;
   const k = Math.round(ah * (EXP_TABLE_SIZE * INV_LN2));
   twoSum(ah - k * LN2_64_A, -k * LN2_64_B);
   const r0 = R[0];
@@ -253,7 +256,9 @@ export function javaPow(x: number, y: number): number {
   if (y === 0.5) return Math.sqrt(x);
   // ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double.
   const l0 = Math.log(x);
-  ddExp(l0, 0);
+  R[0] = l0;
+  R[1] = 0;
+  ddExp();
   const d = (x - R[0] - R[1]) / R[0];
   const lh = l0 + (d - 0.5 * d * d);
   const ll = d - 0.5 * d * d - (lh - l0);
@@ -261,6 +266,8 @@ export function javaPow(x: number, y: number): number {
   const ph = R[0] + (R[1] + y * ll);
   const pl = R[1] + y * ll - (ph - R[0]);
   if (!(Math.abs(ph) <= MAX_EXP_ARG)) return Math.pow(x, y);
-  ddExp(ph, pl);
+  R[0] = ph;
+  R[1] = pl;
+  ddExp();
   return R[0] + R[1];
 }
