@@ -41,10 +41,13 @@ export function javaInt(x: number): number {
   return Math.trunc(x);
 }
 
-/** Σ_i KOEFF[i][j]·T^i, summed from i = 0 as the reference does. */
-function nodePolynomial(j: number, tK: number, log?: SimLog): number {
+/** T^0 … T^4 of the current call (Math.pow, as the reference), shared by its two pressure nodes. */
+const T_POWERS = new Float64Array(POWERS);
+
+/** Σ_i KOEFF[i][j]·T^i with the powers in T_POWERS, summed from i = 0 as the reference does. */
+function nodePolynomial(j: number, log?: SimLog): number {
   let p = 0;
-  for (let i = 0; i < POWERS; i++) p = p + jkcParam(i, j, log) * Math.pow(tK, i);
+  for (let i = 0; i < POWERS; i++) p = p + jkcParam(i, j, log) * T_POWERS[i]!;
   return p;
 }
 
@@ -56,8 +59,9 @@ function nodePolynomial(j: number, tK: number, log?: SimLog): number {
 export function jouleKelvinCoefficient(pBar: number, tK: number, log?: SimLog): number {
   const node = javaInt(pBar / NODE_STEP_BAR + 1);
   const lo = node <= NODES - 1 ? node - 1 : NODES - 2;
-  const p1 = nodePolynomial(lo, tK, log);
-  const p2 = nodePolynomial(lo + 1, tK, log);
+  for (let i = 0; i < POWERS; i++) T_POWERS[i] = Math.pow(tK, i);
+  const p1 = nodePolynomial(lo, log);
+  const p2 = nodePolynomial(lo + 1, log);
   const jkc = p1 + ((p2 - p1) * (pBar - (node - 1) * NODE_STEP_BAR)) / NODE_STEP_BAR;
   return jkc * -1.0;
 }

@@ -20,9 +20,19 @@ const MAX_ROUGHNESS = 5e-2;
  * the relative roughness k/d.
  */
 export function frictionFactor(re: number, k: number): number {
-  if (re < 1) return 0;
+  return frictionFactorAbove(re, k, laminarBound(k));
+}
+
+/** The Re up to which frictionFactor is laminar: it depends on the roughness only. */
+function laminarBound(k: number): number {
   let reBound = 1000;
   for (let i = 0; i < 6; i++) reBound = Math.pow(16 * Math.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71), 2);
+  return reBound;
+}
+
+/** frictionFactor with laminarBound(k) given. */
+function frictionFactorAbove(re: number, k: number, reBound: number): number {
+  if (re < 1) return 0;
   if (re <= reBound) return 64 / re;
   let la = 0.0515;
   for (let i = 0; i < 6; i++) la = 0.25 / Math.pow(Math.log10(2.51 / re / Math.sqrt(la) + k / 3.71), 2);
@@ -51,6 +61,9 @@ export class PipeT1 extends defineModel(
 ) {
   /** Marching gas temperature; left at the outlet value by the iteration. */
   tstatin = 0;
+  /** laminarBound of the roughness it was computed for (the roughness can be set between steps). */
+  private boundRoughness = NaN;
+  private reBound = 0;
 
   override init(): void {
     this.massPElem = (this.specificMass * this.length) / SEGMENTS;
@@ -82,7 +95,11 @@ export class PipeT1 extends defineModel(
     const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * Math.pow(d, 2));
     const re = (v * d) / he.nue;
     if (this.surfaceRoughness >= MAX_ROUGHNESS) this.surfaceRoughness = MAX_ROUGHNESS;
-    const zeta = (frictionFactor(re, this.surfaceRoughness) * this.length) / d;
+    if (!Object.is(this.surfaceRoughness, this.boundRoughness)) {
+      this.boundRoughness = this.surfaceRoughness;
+      this.reBound = laminarBound(this.surfaceRoughness);
+    }
+    const zeta = (frictionFactorAbove(re, this.surfaceRoughness, this.reBound) * this.length) / d;
     this.pout = this.pin - (he.rho / 2) * Math.pow(v, 2) * zeta;
 
     this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
