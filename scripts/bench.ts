@@ -1,7 +1,9 @@
 /**
- * Benchmarks (not tests): steps/s of the full 24-model stage with every step logged to a
- * table, under both physics profiles, and the memory of a long run. Prints
- * `<case> [<physics>]: <N> steps/s, <us> us/step, peak heap <MB> MB`, then corrected/osk-3.7 per step.
+ * Benchmarks (not tests). First the issue-13 cases (engine-off-2012: 731 steps, every 10th row
+ * logged; engine-on-factor10: 300 steps) per physics profile: warm µs/step (median of 5 runs and
+ * the best), bytes allocated per warm step, and a fresh osk-sim process (wall and CPU). Then
+ * steps/s of the full stage with every step logged, under both profiles, and the memory of a long
+ * run. docs/performance.md keeps the figures with the machine they were measured on.
  */
 import { CORRECTED_PROFILE, OSK37_PROFILE, withQuirks, type SimulationProfile } from '../worker/kernel/profile.js';
 import { spawnSync } from 'node:child_process';
@@ -10,6 +12,8 @@ import { getHeapStatistics } from 'node:v8';
 import { loadSimulation } from '../worker/kernel/simulation.js';
 import { SimLog } from '../worker/kernel/log.js';
 import { TEST_PROFILE } from '../tests/helpers/test-models.js';
+import { allocationPerStep } from '../tests/helpers/alloc.js';
+import { loadavg } from 'node:os';
 
 const MJD_PIN = '23_Environment.timeOriginMJD=56114.54898148148';
 
@@ -98,6 +102,69 @@ function longRun(steps: number): void {
 
 const fixtures = new URL('../tests/fixtures/', import.meta.url).pathname;
 const factor1 = (which: string) => `${fixtures}${which}/input.xml`;
+const cli = new URL('../bin/osk-sim.mjs', import.meta.url).pathname;
+
+/** corrected writes only logOutput's start–end window; in process it writes the rows osk-3.7 writes. */
+const inProcessProfile = (p: SimulationProfile) => (p.name === 'corrected' ? withQuirks(p, { logOutputWindowIgnored: true }) : p);
+
+/** Timed steps of one run (start to finish, rows written), in µs per step. */
+function warmRun(xml: string, file: string, steps: number, profile: SimulationProfile): number {
+  const sim = loadSimulation(xml, file, { sets: [MJD_PIN], log: new SimLog('error'), profile });
+  sim.onTable(() => undefined);
+  const t0 = performance.now();
+  sim.start();
+  for (let i = 0; i < steps; i++) sim.step();
+  sim.finish();
+  return ((performance.now() - t0) * 1000) / steps;
+}
+
+/** Bytes per warm step: windows of 40 steps inside one run, after 20 steps to settle. */
+async function allocation(xml: string, file: string, steps: number, profile: SimulationProfile): Promise<number> {
+  const sim = loadSimulation(xml, file, { sets: [MJD_PIN], log: new SimLog('error'), profile });
+  sim.onTable(() => undefined);
+  sim.start();
+  for (let i = 0; i < 20; i++) sim.step();
+  const window = 40;
+  const r = await allocationPerStep(() => sim.step(), Math.floor((steps - 20) / window), window);
+  sim.finish();
+  return r.bytesPerStep;
+}
+
+/** A fresh osk-sim process: wall time here, CPU time (all threads) reported by the child at exit. */
+function coldProcess(args: readonly string[]): { wallMs: number; cpuMs: number } {
+  const report = `import{writeSync}from'node:fs';process.on('exit',()=>{const u=process.cpuUsage();writeSync(3,String(u.user+u.system))})`;
+  const t0 = performance.now();
+  const r = spawnSync(process.execPath, ['--import', `data:text/javascript,${encodeURIComponent(report)}`, cli, ...args, '--quiet'], { stdio: ['ignore', 'ignore', 'pipe', 'pipe'] });
+  const wallMs = performance.now() - t0;
+  if (r.status !== 0) throw new Error(`osk-sim ${args.join(' ')}: exit ${r.status}: ${r.stderr}`);
+  return { wallMs, cpuMs: Number(r.output[3]!.toString()) / 1000 };
+}
+
+const WARMUP_STEPS = 3000;
+const median = (xs: readonly number[]) => [...xs].sort((a, b) => a - b)[xs.length >> 1]!;
+
+/** One issue-13 case under one profile. */
+async function kernelCase(name: string, steps: number, profile: SimulationProfile): Promise<void> {
+  const file = factor1(name);
+  const xml = readFileSync(file, 'utf8');
+  const p = inProcessProfile(profile);
+  // V8 settles after a few thousand steps of JIT work; the first of them are not "warm".
+  for (let done = 0; done < WARMUP_STEPS; done += steps) warmRun(xml, file, steps, p);
+  const runs = Array.from({ length: 5 }, () => warmRun(xml, file, steps, p));
+  const bytes = await allocation(xml, file, steps, p);
+  const cold = Array.from({ length: 3 }, () => coldProcess([file, '/dev/null', '--steps', String(steps), '--physics', profile.name, '--set', MJD_PIN]));
+  const best = cold.reduce((a, b) => (b.wallMs < a.wallMs ? b : a));
+  console.log(
+    `${name} [${profile.name}]: warm ${median(runs).toFixed(1)} us/step (median of 5; best ${Math.min(...runs).toFixed(1)}), ` +
+      `${bytes.toFixed(0)} B allocated/step; fresh osk-sim process ${(best.wallMs / 1000).toFixed(3)} s wall, ${(best.cpuMs / 1000).toFixed(3)} s CPU (best of 3)`,
+  );
+}
+
+console.log(`load average ${loadavg().map((l) => l.toFixed(2)).join(' ')} (${process.version})`);
+for (const [name, steps] of [['engine-off-2012', 731], ['engine-on-factor10', 300]] as const) {
+  for (const profile of [OSK37_PROFILE, CORRECTED_PROFILE]) await kernelCase(name, steps, profile);
+}
+
 benchBoth('engine-off', factor1('engine-off-factor1'), 731);
 benchBoth('engine-on', factor1('engine-on'), 300);
 benchBoth('engine-off (20000 steps)', factor1('engine-off-factor1'), 20000, 1);
@@ -106,7 +173,6 @@ longRun(1_000_000);
 
 /** Whole osk-sim processes: the 731-step reference case, and the time to an input error. */
 function processTimes(): void {
-  const cli = new URL('../bin/osk-sim.mjs', import.meta.url).pathname;
   const time = (args: string[]) => {
     const t0 = performance.now();
     spawnSync(process.execPath, [cli, ...args, '--quiet']);
