@@ -10,8 +10,8 @@ import * as det from './det-math.js';
 /** GMST of the x-axis of J2000 at the J2000 epoch [rad]. */
 const GMST_J2000 = 1.74476716333061;
 /**
- * Earth rotation rate [rad/s], written 7.2921158553·det.pow(10, -5) in Java. HotSpot's
- * det.pow(10, -5) is exactly 1e-5 (V8's pow, like StrictMath, is one ulp low), so the
+ * Earth rotation rate [rad/s], written 7.2921158553·Math.pow(10, -5) in Java. HotSpot's
+ * Math.pow(10, -5) is exactly 1e-5 (V8's pow, like StrictMath, is one ulp low), so the
  * product is taken with the literal 1e-5.
  */
 const OMEGA_EARTH = 7.2921158553 * 1e-5;
