@@ -273,7 +273,7 @@ export class ScStructure extends defineModel({
     return out;
   }
 
-  /** Classical 4th-order Runge-Kutta over the step (manual §11.13), thrust held, mass falling at its last rate. */
+  /** Classical 4th-order Runge-Kutta over the step (manual §11.13), thrust held, the mass falling linearly from its value at the step's start. */
   private rk4Step(time: number, dt: number, massRate: number): void {
     const r = this.scPositionECI;
     const v = this.scVelocityECI;
