@@ -28,6 +28,8 @@ export class TimeHandler {
   private simTimeMs = 0;
   private sysTimeMs = 0;
   private ticks = 0;
+  private celestiaSecond = NaN;
+  private celestiaText = '';
 
   /** Parses the mission start time (`yyyy-MM-ddTHH:mm:ss.SSS+HHMM`); throws on a bad string. */
   init(): void {
@@ -49,11 +51,19 @@ export class TimeHandler {
   getSimulatorTicks(): number {
     return this.ticks;
   }
-  /** `yyyy, MM, dd, HH, mm, ss` in UTC, the format Celestia's Lua hook reads. */
+  /**
+   * `yyyy, MM, dd, HH, mm, ss` in UTC, the format Celestia's Lua hook reads. Kept for the
+   * second it shows: steps shorter than a second ask again for the same text.
+   */
   getCelestiaUTCJulian2000(): string {
-    const d = new Date(this.simTimeMs);
-    const p = (n: number) => String(n).padStart(2, '0');
-    return `${String(d.getUTCFullYear()).padStart(4, '0')}, ${p(d.getUTCMonth() + 1)}, ${p(d.getUTCDate())}, ${p(d.getUTCHours())}, ${p(d.getUTCMinutes())}, ${p(d.getUTCSeconds())}`;
+    const second = Math.floor(this.simTimeMs / 1000);
+    if (second !== this.celestiaSecond) {
+      const d = new Date(this.simTimeMs);
+      const p = (n: number) => String(n).padStart(2, '0');
+      this.celestiaText = `${String(d.getUTCFullYear()).padStart(4, '0')}, ${p(d.getUTCMonth() + 1)}, ${p(d.getUTCDate())}, ${p(d.getUTCHours())}, ${p(d.getUTCMinutes())}, ${p(d.getUTCSeconds())}`;
+      this.celestiaSecond = second;
+    }
+    return this.celestiaText;
   }
 
   /** The readables show the start time before the first step (OSK 3.7 leaves them at 0, i.e. 1970). */

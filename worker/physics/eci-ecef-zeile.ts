@@ -23,9 +23,8 @@ export const TAI_MINUS_GPS = 19;
 /** Zeile's degrees→radians π, truncated to 3.14159265 in OSK 3.7 (`quirks.truncatedPi`). */
 export const ZEILE_PI = 3.14159265;
 
-/** The rows·columns product exactly as Zeile's matrixmult writes it. */
-export function zeileMatMul(a: Mat3, b: Mat3): Mat3 {
-  const r = zeroMat3();
+/** The rows·columns product exactly as Zeile's matrixmult writes it, into `r` (not `a` or `b`). */
+function zeileMatMulInto(a: Mat3, b: Mat3, r: Mat3): Mat3 {
   for (let i = 0; i < 3; i++) {
     const ai = a[i]!;
     for (let j = 0; j < 3; j++) {
@@ -56,10 +55,24 @@ export function zeileGmst(jd2000Ut1: number): number {
 
 export interface ZeileTimes {
   /** Days since J2000.0 (noon) in UT1, the value OSK prints as "JD2000_UT1". */
-  readonly jd2000Ut1: number;
+  jd2000Ut1: number;
   /** Greenwich mean sidereal angle [rad], not reduced to 0..2π (OSK prints it as "GMST"). */
-  readonly gmst: number;
+  gmst: number;
 }
+
+// The conversion's matrices and its result, rewritten by every call: a step allocates nothing.
+const P = zeroMat3();
+const N = zeroMat3();
+const THETA = zeroMat3();
+const THETA_N = zeroMat3();
+const U = zeroMat3();
+const THETA_DOT = zeroMat3();
+const THETA_DOT_N = zeroMat3();
+const U_DOT = zeroMat3();
+const U_V = [0, 0, 0];
+const U_DOT_R = [0, 0, 0];
+const TIMES: ZeileTimes = { jd2000Ut1: 0, gmst: 0 };
+const NO_OPTIONS: ZeileOptions = {};
 
 export interface ZeileOptions {
   /** TT − TAI [s]; OSK 3.7 writes 32.194. */
@@ -77,7 +90,7 @@ export interface ZeileOptions {
 /**
  * Converts an ECI state to ECEF. `jd2000` is days since 2000-01-01T00:00 UTC, `ut1MinusUtc` in s,
  * `leapSeconds` the GPS−UTC leap count (OSK passes 0.0 and 15). Writes rEcef and vEcef.
- * Without options it is OSK 3.7's conversion.
+ * Without options it is OSK 3.7's conversion. The returned times are valid until the next call.
  */
 export function zeileEciToEcef(
   jd2000: number,
@@ -87,7 +100,7 @@ export function zeileEciToEcef(
   vEci: ArrayLike<number>,
   rEcef: number[],
   vEcef: number[],
-  options: ZeileOptions = {},
+  options: ZeileOptions = NO_OPTIONS,
 ): ZeileTimes {
   const { ttMinusTai = ZEILE_TT_MINUS_TAI, pi = ZEILE_PI, apparent = false } = options;
   const jd2000Ut1 = jd2000 + ut1MinusUtc / SECONDS_PER_DAY - 0.5;
@@ -109,11 +122,16 @@ export function zeileEciToEcef(
   const cc = Math.cos(zeta);
   const st = Math.sin(th);
   const ct = Math.cos(th);
-  const p: Mat3 = [
-    [-sz * sc + cz * ct * cc, -sz * cc - cz * ct * sc, -cz * st],
-    [cz * sc + sz * ct * cc, cz * cc - sz * ct * sc, -sz * st],
-    [st * cc, -st * sc, ct],
-  ];
+  const p = P;
+  p[0]![0] = -sz * sc + cz * ct * cc;
+  p[0]![1] = -sz * cc - cz * ct * sc;
+  p[0]![2] = -cz * st;
+  p[1]![0] = cz * sc + sz * ct * cc;
+  p[1]![1] = cz * cc - sz * ct * sc;
+  p[1]![2] = -sz * st;
+  p[2]![0] = st * cc;
+  p[2]![1] = -st * sc;
+  p[2]![2] = ct;
 
   // One-term nutation driven by the Moon's ascending node.
   let om = 125 * 3600 + 2 * 60 + 40.28 - (1934 * 3600 + 8 * 60 + 10.539) * t + 7.455 * t2 + 0.008 * t3;
@@ -127,34 +145,44 @@ export function zeileEciToEcef(
   const sed = Math.sin(e + de);
   const cdp = Math.cos(dp);
   const sdp = Math.sin(dp);
-  const n: Mat3 = [
-    [cdp, -ce * sdp, -se * sdp],
-    [ced * sdp, ce * ced * cdp + se * sed, se * ced * cdp - ce * sed],
-    [sed * sdp, ce * sed * cdp - se * ced, se * sed * cdp + ce * ced],
-  ];
+  const n = N;
+  n[0]![0] = cdp;
+  n[0]![1] = -ce * sdp;
+  n[0]![2] = -se * sdp;
+  n[1]![0] = ced * sdp;
+  n[1]![1] = ce * ced * cdp + se * sed;
+  n[1]![2] = se * ced * cdp - ce * sed;
+  n[2]![0] = sed * sdp;
+  n[2]![1] = ce * sed * cdp - se * ced;
+  n[2]![2] = se * sed * cdp + ce * ced;
 
   const gmst = zeileGmst(jd2000Ut1);
   const earthAngle = apparent ? gmst + dp * ce : gmst;
   const cg = Math.cos(earthAngle);
   const sg = Math.sin(earthAngle);
-  const theta: Mat3 = [
-    [cg, sg, 0],
-    [-sg, cg, 0],
-    [0, 0, 1],
-  ];
+  const theta = THETA;
+  theta[0]![0] = cg;
+  theta[0]![1] = sg;
+  theta[0]![2] = 0;
+  theta[1]![0] = -sg;
+  theta[1]![1] = cg;
+  theta[1]![2] = 0;
+  theta[2]![0] = 0;
+  theta[2]![1] = 0;
+  theta[2]![2] = 1;
 
-  const u = zeileMatMul(zeileMatMul(theta, n), p);
-  const thetaDot = zeileMatMul(ROTATION_RATE_GENERATOR, theta);
+  const u = zeileMatMulInto(zeileMatMulInto(theta, n, THETA_N), p, U);
+  const thetaDot = zeileMatMulInto(ROTATION_RATE_GENERATOR, theta, THETA_DOT);
   for (const row of thetaDot) for (let j = 0; j < 3; j++) row[j] = row[j]! * OMEGA_EARTH;
-  const uDot = zeileMatMul(zeileMatMul(thetaDot, n), p);
+  const uDot = zeileMatMulInto(zeileMatMulInto(thetaDot, n, THETA_DOT_N), p, U_DOT);
 
   matVec(u, rEci, rEcef);
-  const a = [0, 0, 0];
-  const b = [0, 0, 0];
-  matVec(u, vEci, a);
-  matVec(uDot, rEci, b);
-  for (let i = 0; i < 3; i++) vEcef[i] = a[i]! + b[i]!;
-  return { jd2000Ut1, gmst };
+  matVec(u, vEci, U_V);
+  matVec(uDot, rEci, U_DOT_R);
+  for (let i = 0; i < 3; i++) vEcef[i] = U_V[i]! + U_DOT_R[i]!;
+  TIMES.jd2000Ut1 = jd2000Ut1;
+  TIMES.gmst = gmst;
+  return TIMES;
 }
 
 /** d/dt of the Earth-rotation matrix is ω·MAT·Θ. */

@@ -7,8 +7,8 @@
  * always read from the field at use time and scPositionECI/scVelocityECI are updated in place,
  * as in the Java, so the aliasing the reference numbers depend on works the same way.
  */
-import { defineModel, manipulatable, readable, STEP_OK } from '../../kernel/model.js';
-import { TAI_MINUS_GPS, TT_MINUS_TAI, zeileEciToEcef } from '../../physics/eci-ecef-zeile.js';
+import { defineModel, manipulatable, readable, STEP_OK, type ModelContext } from '../../kernel/model.js';
+import { TAI_MINUS_GPS, TT_MINUS_TAI, zeileEciToEcef, type ZeileOptions } from '../../physics/eci-ecef-zeile.js';
 import { OSK37_WGS84_E, WGS84_E, bowringLatLonAlt } from '../../physics/geodetic.js';
 import { taiMinusUtc } from '../../physics/jat-earth-ref.js';
 import { zeroMat3 } from '../../physics/mat3.js';
@@ -124,6 +124,8 @@ export class ScStructure extends defineModel({
   /** The model links of `corrected` physics, found at the first step among ctx.models. */
   private gravityField: GravityField | null | undefined;
   private massHolders: readonly MassOnBoard[] | undefined;
+  /** Zeile's options under this profile (made once: the quirks do not change during a run). */
+  private zeileOptions: ZeileOptions | undefined;
   /** On-board mass at the previous step [kg] (its rate makes the mass fall within a step). */
   private previousTotalMass = NaN;
   /** On-board mass at the start of the step being integrated [kg]. */
@@ -209,10 +211,8 @@ export class ScStructure extends defineModel({
   /** The state in ECEF at `jd2000` (days since 2000-01-01T00:00 UTC), by Zeile's conversion. */
   private toEcef(jd2000: number): void {
     const q = this.ctx.quirks;
-    const pi = q.truncatedPi ? undefined : Math.PI;
-    const apparent = !q.ecefByMeanSiderealTime;
     const gpsMinusUtc = q.ttMinusTaiTypo ? OSK37_GPS_MINUS_UTC : taiMinusUtc(MJD_2000 + jd2000, q.leapSecondTable1999) - TAI_MINUS_GPS;
-    const options = q.ttMinusTaiTypo ? { pi, apparent } : { ttMinusTai: TT_MINUS_TAI, pi, apparent };
+    const options = (this.zeileOptions ??= zeileOptionsFor(q));
     zeileEciToEcef(jd2000, UT1_MINUS_UTC, gpsMinusUtc, this.scPositionECI, this.scVelocityECI, this.scPositionECEF, this.scVelocityECEF, options);
   }
 
@@ -350,4 +350,10 @@ export class ScStructure extends defineModel({
     this.yQuat = q[1]!;
     this.zQuat = q[2]!;
   }
+}
+
+function zeileOptionsFor(q: ModelContext['quirks']): ZeileOptions {
+  const pi = q.truncatedPi ? undefined : Math.PI;
+  const apparent = !q.ecefByMeanSiderealTime;
+  return q.ttMinusTaiTypo ? { pi, apparent } : { ttMinusTai: TT_MINUS_TAI, pi, apparent };
 }
