@@ -236,13 +236,6 @@ export function javaPowers(x: number, n: number, out: Float64Array): void {
   }
 }
 
-/** Σ c[i]·x^i in index order from javaPowers' table of x (javaPowSeries with the powers given). */
-export function seriesOfPowers(c: readonly number[], powers: Float64Array): number {
-  let s = 0;
-  for (let i = 0; i < c.length; i++) s = s + c[i]! * powers[i]!;
-  return s;
-}
-
 /** The correctly rounded x^y where that is cheap to guarantee; Math.pow at the edges. */
 export function javaPow(x: number, y: number): number {
   if (y === 2) return x * x;

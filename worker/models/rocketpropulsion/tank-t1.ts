@@ -15,7 +15,7 @@ import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_ERROR, STEP_OK,
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { helium, heliumState, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
-import { javaPowInt, javaPowSeries, javaPowers, seriesOfPowers } from '../../physics/java-pow.js';
+import { javaPowInt, javaPowSeries, javaPowers } from '../../physics/java-pow.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
 const R_OX_VAPOUR = 90.372;
@@ -104,6 +104,10 @@ class CompartmentTerms {
   nueLiq = 0;
   prLiq = 0;
   lamLiq = 0;
+  /** Wall specific heat [J/(kg·K)] and the gas-side wall masses [kg], for the wall rates. */
+  wallCp = 0;
+  mOuterGas = 0;
+  mSepGas = 0;
 }
 
 /*
@@ -121,11 +125,23 @@ const SURFACE_AREA = new Float64Array(SURFACES);
 const SURFACE_T = new Float64Array(SURFACES);
 const FLUID_T = new Float64Array(SURFACES);
 
-/** The liquid-wetted areas at the level whose powers are in LEVEL_POWERS. */
+/**
+ * The liquid-wetted areas at the level whose powers are in LEVEL_POWERS: the three polynomials
+ * of OSK (Σ c[i]·level^i, each summed in index order) in one pass over the powers.
+ */
 function wettedAreas(t: CompartmentTerms, outer: number[], sep: number[], free: number[]): void {
-  t.outerLiqArea = seriesOfPowers(outer, LEVEL_POWERS);
-  t.sepLiqArea = seriesOfPowers(sep, LEVEL_POWERS);
-  t.freeSurface = seriesOfPowers(free, LEVEL_POWERS);
+  let outerSum = 0;
+  let sepSum = 0;
+  let freeSum = 0;
+  for (let i = 0; i < N_COEFF; i++) {
+    const p = LEVEL_POWERS[i]!;
+    outerSum = outerSum + outer[i]! * p;
+    sepSum = sepSum + sep[i]! * p;
+    freeSum = freeSum + free[i]! * p;
+  }
+  t.outerLiqArea = outerSum;
+  t.sepLiqArea = sepSum;
+  t.freeSurface = freeSum;
 }
 
 /**
@@ -174,29 +190,20 @@ function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): vo
 }
 
 /**
- * Temperature rates of a compartment's four wall pieces (cw: wall specific heat, then the
- * gas-side wall masses). OSK 3.7 behaviour, kept in both profiles: of the two liquid-side pieces only one is guarded
+ * Temperature rates of a compartment's four wall pieces (t.wallCp: wall specific heat; t.mOuterGas,
+ * t.mSepGas: the gas-side wall masses). A gas-side piece loses its heat flow and gains the warmer
+ * wall that the sinking liquid uncovers (mass rate mdot at the liquid-side wall temperature).
+ * OSK 3.7 behaviour, kept in both profiles: the wall specific heat is SPWKO/SPWKB, which the code
+ * comments call propellant heat capacities; of the two liquid-side pieces only one is guarded
  * against zero mass (the fuel's outer wall, the oxidizer's separation wall); the other divides
  * by it.
  */
-function wallRates(
-  t: CompartmentTerms,
-  y: ArrayLike<number>,
-  f: Float64Array,
-  s: StateSlots,
-  cw: number,
-  mOuterGas: number,
-  mSepGas: number,
-  guardOuter: boolean,
-): void {
-  f[s.outerGasT] = gasWallRate(t.qOuterGas, cw, y[s.outerLiqT]!, y[s.outerGasT]!, t.mdotOuterGas, mOuterGas);
-  f[s.outerLiqT] = liquidWallRate(t.qOuterLiq, t.mOuterLiq, cw, guardOuter);
-  f[s.sepGasT] = gasWallRate(t.qSepGas, cw, y[s.sepLiqT]!, y[s.sepGasT]!, t.mdotSepGas, mSepGas);
-  f[s.sepLiqT] = liquidWallRate(t.qSepLiq, t.mSepLiq, cw, !guardOuter);
-}
-
-function liquidWallRate(q: number, m: number, cw: number, guarded: boolean): number {
-  return guarded && !(m > 0) ? 0 : -q / (m * cw);
+function wallRates(t: CompartmentTerms, y: ArrayLike<number>, f: Float64Array, s: StateSlots, guardOuter: boolean): void {
+  const cw = t.wallCp;
+  f[s.outerGasT] = (-t.qOuterGas + cw * (y[s.outerLiqT]! - y[s.outerGasT]!) * t.mdotOuterGas) / (t.mOuterGas * cw);
+  f[s.outerLiqT] = guardOuter && !(t.mOuterLiq > 0) ? 0 : -t.qOuterLiq / (t.mOuterLiq * cw);
+  f[s.sepGasT] = (-t.qSepGas + cw * (y[s.sepLiqT]! - y[s.sepGasT]!) * t.mdotSepGas) / (t.mSepGas * cw);
+  f[s.sepLiqT] = !guardOuter && !(t.mSepLiq > 0) ? 0 : -t.qSepLiq / (t.mSepLiq * cw);
 }
 
 const heatIntoLiquid = (t: CompartmentTerms): number => t.qOuterLiq + t.qSepLiq - t.qLiqGas;
@@ -254,15 +261,6 @@ const NU_WALL_C = 0.098;
 const NU_WALL_EXP = 0.345;
 const NU_LG_C = 0.14;
 const NU_LG_EXP = 0.333;
-
-/**
- * Temperature rate of a gas-side wall piece of mass m: loses q, and gains the warmer wall
- * that the sinking liquid uncovers (mass rate mdot at the liquid-side wall temperature).
- * OSK 3.7 behaviour, kept in both profiles: cw is SPWKO/SPWKB, which the code comments call propellant heat capacities.
- */
-function gasWallRate(q: number, cw: number, tWallLiq: number, tWallGas: number, mdot: number, m: number): number {
-  return (-q + cw * (tWallLiq - tWallGas) * mdot) / (m * cw);
-}
 
 /**
  * OSK 3.7 behaviour, kept in both profiles: the pressurant demand is |Δm|/dt, so helium lost from the gas phase also
@@ -755,7 +753,10 @@ export class TankT1 extends defineModel({
     f[OX.gasT] = (f[OX.heMass]! * (hIn - CV_HELIUM * tGas) + sumGas - p * dV) / ko;
     f[OX.p] = 0;
     if (this.blowdownOx) this.blowdownRates(OX, mHe + mdo, t.rGas, ko, sumGas, y, f);
-    wallRates(t, y, f, OX, this.SPWKO, this.MAWGO, this.MTWGO, false);
+    t.wallCp = this.SPWKO;
+    t.mOuterGas = this.MAWGO;
+    t.mSepGas = this.MTWGO;
+    wallRates(t, y, f, OX, false);
   }
 
   /** Fuel rates: helium mass and gas temperature, liquid temperature, gas volume, walls. */
@@ -773,7 +774,10 @@ export class TankT1 extends defineModel({
     f[FU.liqT] = sumLiq / (t.cpLiq * y[FU.liqMass]!);
     f[FU.gasV] = (f[FU.liqT]! * RHO_FU_D * t.vLiq) / t.rhoLiq + vOut;
     if (this.blowdownFu) this.blowdownRates(FU, mHe, R_HELIUM, mHe * CV_HELIUM, heatIntoGas(t), y, f);
-    wallRates(t, y, f, FU, this.SPWKB, this.MAWGB, this.MTWGB, true);
+    t.wallCp = this.SPWKB;
+    t.mOuterGas = this.MAWGB;
+    t.mSepGas = this.MTWGB;
+    wallRates(t, y, f, FU, true);
   }
 
   /**
