@@ -38,6 +38,8 @@ export interface AllocationResult {
   readonly bytesPerStep: number;
   /** Clean windows measured (each `window` steps, no GC inside). */
   readonly windows: number;
+  /** Bytes per step of each clean window, ascending. */
+  readonly samples: readonly number[];
 }
 
 /** Median bytes per call of `step` over the clean ones of `windows` windows of `window` calls each. */
@@ -57,5 +59,5 @@ export async function allocationPerStep(step: () => void, windows = 9, window = 
   // A window with a GC inside measured too little; the gc() before each window is not inside it.
   const clean = spans.filter((s) => !watch.starts.some((t) => t > s.t0 && t < s.t1)).map((s) => s.bytes);
   clean.sort((a, b) => a - b);
-  return { bytesPerStep: clean.length ? clean[clean.length >> 1]! : NaN, windows: clean.length };
+  return { bytesPerStep: clean.length ? clean[clean.length >> 1]! : NaN, windows: clean.length, samples: clean };
 }

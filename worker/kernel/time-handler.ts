@@ -30,6 +30,8 @@ export class TimeHandler {
   private ticks = 0;
   private celestiaSecond = NaN;
   private celestiaText = '';
+  private celestiaMinute = NaN;
+  private celestiaPrefix = '';
 
   /** Parses the mission start time (`yyyy-MM-ddTHH:mm:ss.SSS+HHMM`); throws on a bad string. */
   init(): void {
@@ -52,15 +54,20 @@ export class TimeHandler {
     return this.ticks;
   }
   /**
-   * `yyyy, MM, dd, HH, mm, ss` in UTC, the format Celestia's Lua hook reads. Kept for the
-   * second it shows: steps shorter than a second ask again for the same text.
+   * `yyyy, MM, dd, HH, mm, ss` in UTC, the format Celestia's Lua hook reads. The structure asks
+   * every step: the text up to the minutes is made once a minute, the seconds come from a table.
    */
   getCelestiaUTCJulian2000(): string {
     const second = Math.floor(this.simTimeMs / 1000);
     if (second !== this.celestiaSecond) {
-      const d = new Date(this.simTimeMs);
-      const p = (n: number) => String(n).padStart(2, '0');
-      this.celestiaText = `${String(d.getUTCFullYear()).padStart(4, '0')}, ${p(d.getUTCMonth() + 1)}, ${p(d.getUTCDate())}, ${p(d.getUTCHours())}, ${p(d.getUTCMinutes())}, ${p(d.getUTCSeconds())}`;
+      const minute = Math.floor(second / 60);
+      if (minute !== this.celestiaMinute) {
+        const d = new Date(minute * 60000);
+        const p = (n: number) => String(n).padStart(2, '0');
+        this.celestiaPrefix = `${String(d.getUTCFullYear()).padStart(4, '0')}, ${p(d.getUTCMonth() + 1)}, ${p(d.getUTCDate())}, ${p(d.getUTCHours())}, ${p(d.getUTCMinutes())}, `;
+        this.celestiaMinute = minute;
+      }
+      this.celestiaText = this.celestiaPrefix + TWO_DIGITS[second - minute * 60]!;
       this.celestiaSecond = second;
     }
     return this.celestiaText;
@@ -80,6 +87,8 @@ export class TimeHandler {
     this.systemTime = this.sysTimeMs;
   }
 }
+
+const TWO_DIGITS = Array.from({ length: 60 }, (_, i) => String(i).padStart(2, '0'));
 
 const MISSION_TIME = /^\s*(\d{1,4})-(\d{1,2})-(\d{1,2})T(\d{1,2}):(\d{1,2}):(\d{1,2})\.(\d{1,3})\s*(?:([+-])(\d{2}):?(\d{2})|Z)?\s*$/;
 
