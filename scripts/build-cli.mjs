@@ -1,9 +1,11 @@
 // Bundles the node entry points (CLI, benchmarks) so osk-sim starts fast with plain node.
 import { build } from 'esbuild';
-import { readdirSync, rmSync } from 'node:fs';
+import { existsSync, readdirSync, rmSync } from 'node:fs';
 
 // Chunk names carry a content hash: drop the previous build's, which nothing imports any more.
-for (const f of readdirSync('dist', { withFileTypes: true }).filter((e) => e.isFile() && e.name.startsWith('chunk-'))) rmSync(`dist/${f.name}`);
+if (existsSync('dist')) {
+  for (const f of readdirSync('dist', { withFileTypes: true }).filter((e) => e.isFile() && e.name.startsWith('chunk-'))) rmSync(`dist/${f.name}`);
+}
 
 await build({
   entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts', bench: 'scripts/bench.ts', 'bench-server': 'scripts/bench-server.ts', 'sweep-thread': 'src/sweep/thread.ts', 'bench-sweep': 'scripts/bench-sweep.ts' },
