@@ -89,7 +89,7 @@ export interface MapStyle {
 
 /** Draws the whole Earth into the rectangle (x, y, w, h): lon −180…180, lat 90…−90. */
 export function drawEquirectangular(
-  ctx: CanvasRenderingContext2D,
+  ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
   x: number,
   y: number,
   w: number,
@@ -130,7 +130,7 @@ export function drawEquirectangular(
   ctx.restore();
 }
 
-function trace(ctx: CanvasRenderingContext2D, paths: readonly Path[], px: (lon: number) => number, py: (lat: number) => number, close: boolean): void {
+function trace(ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D, paths: readonly Path[], px: (lon: number) => number, py: (lat: number) => number, close: boolean): void {
   for (const { points, shifts } of paths) {
     for (const shift of shifts) {
       points.forEach((p, i) => (i === 0 ? ctx.moveTo(px(p[0]! + shift), py(p[1]!)) : ctx.lineTo(px(p[0]! + shift), py(p[1]!))));

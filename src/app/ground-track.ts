@@ -118,23 +118,27 @@ export class GroundTrackPanel implements Panel {
     ctx.rect(b.x, b.y, b.w, b.h);
     ctx.clip();
     ctx.beginPath();
+    // One polyline per batch (separate round-capped segments cost Skia ~10× more to stroke).
+    let pen = false;
     const from = Math.max(1, this.drawnRows);
     for (let i = from; i < n; i++) {
       const la0 = lat[i - 1]!;
       const lo0 = lon[i - 1]!;
       const la1 = lat[i]!;
       const lo1 = lon[i]!;
-      if (!Number.isFinite(la0 + lo0 + la1 + lo1)) continue;
+      if (!Number.isFinite(la0 + lo0 + la1 + lo1)) {
+        pen = false;
+        continue;
+      }
       const [x0, y0] = this.project(la0, lo0, this.xy0);
       const [x1, y1] = this.project(la1, lo1, this.xy);
+      if (!pen) ctx.moveTo(x0, y0);
+      pen = true;
       const jump = lo1 - lo0;
-      if (Math.abs(jump) <= Math.PI) {
-        ctx.moveTo(x0, y0);
-        ctx.lineTo(x1, y1);
-      } else {
+      if (Math.abs(jump) <= Math.PI) ctx.lineTo(x1, y1);
+      else {
         // Crossing ±180°: continue past one edge and come in from the other.
         const shift = Math.sign(jump) * b.w;
-        ctx.moveTo(x0, y0);
         ctx.lineTo(x1 - shift, y1);
         ctx.moveTo(x0 + shift, y0);
         ctx.lineTo(x1, y1);
@@ -142,7 +146,7 @@ export class GroundTrackPanel implements Panel {
     }
     ctx.strokeStyle = TRACK;
     ctx.lineWidth = 1.6;
-    ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
     ctx.stroke();
     ctx.restore();
     this.drawnRows = n;

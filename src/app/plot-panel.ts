@@ -197,7 +197,9 @@ export class PlotPanel implements Panel {
           label: columnLabel(c),
           scale: scaleKey(c.unit ?? ''),
           stroke: SERIES_COLOURS[i % SERIES_COLOURS.length]!,
-          width: 1.5 * scale,
+          // 1 px: Skia strokes a hairline ~7× faster than 1.5 px, which matters for a decimated
+          // min/max zigzag drawn in software 20 times a second.
+          width: scale,
           points: { show: xy, size: 2 * scale, fill: SERIES_COLOURS[i % SERIES_COLOURS.length]! },
         })),
       ],

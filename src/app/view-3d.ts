@@ -1,27 +1,27 @@
 /**
- * The 3D view (the Celestia stand-in). Scene units are 1000 km. three.js is y-up; the `eci`
- * group turns ECI (z north) into the scene by −90° about x, so ECI x stays x, ECI z becomes y
- * and ECI y becomes −z. The Earth turns about the scene's y (= ECI z) by GMST; its texture is
+ * The 3D view (the Celestia stand-in). Scene units are 1000 km. three.js is y-up; the scene's
+ * `eci` group turns ECI (z north) into the scene by −90° about x, so ECI x stays x, ECI z becomes
+ * y and ECI y becomes −z. The Earth turns about the scene's y (= ECI z) by GMST; its texture is
  * the equirectangular Natural Earth map, lon 0 on the sphere's +x at GMST 0. The stage (tank and
  * nozzle, not to scale) sits at its ECI position, its long axis along body x, turned by the
  * body-to-ECI quaternion (or, for data without it, along the velocity).
  *
- * The scene is rendered only when something in it changed: a new telemetry sample, the camera
- * moved, or the panel resized. Camera presets bring the view back from anywhere.
+ * The scene is drawn in a Web Worker on the transferred canvas (view3d-scene.ts says why); this
+ * panel keeps the camera and its controls, the follow logic, the presets and the overlay, and
+ * sends the scene's inputs only when they changed: a new telemetry sample or a camera move.
  */
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { earthRotationAngle } from '../../worker/protocol.js';
-import { drawEquirectangular } from './earth-map.js';
 import { isoStamp } from './download.js';
 import { sunDirection } from './orbit-math.js';
 import { registerPanel, type FrameSample, type Panel, type PanelFrame } from './panels.js';
 import type { TelemetryStore } from './telemetry-store.js';
+import { EARTH_RADIUS, S, type SceneMessage, type ToView3d } from './view3d-scene.js';
 
 export const VIEW3D_KIND = 'view3d';
 
 const UNIT_M = 1e6;
-const EARTH_RADIUS = 6.378137;
 /** Least distance between two trail points (scene units): bounds the trail's size. */
 const TRAIL_STEP = 0.02;
 /** Where the default camera looks from (scene units), and the presets' distances. */
@@ -37,37 +37,36 @@ interface StateColumns {
 }
 
 export class View3dPanel implements Panel {
-  private readonly renderer: THREE.WebGLRenderer;
-  private readonly scene = new THREE.Scene();
+  private readonly worker = new Worker(new URL('./view3d-worker.ts', import.meta.url), { type: 'module' });
+  private readonly canvas = document.createElement('canvas');
   private readonly camera = new THREE.PerspectiveCamera(45, 1.6, 0.05, 2000);
   private readonly controls: OrbitControls;
-  private readonly earth: THREE.Mesh;
-  private readonly eci = new THREE.Group();
-  private readonly stage = makeStage();
-  private readonly sun = new THREE.DirectionalLight(0xffffff, 2.2);
-  private readonly trail: THREE.Line;
-  private trailPositions = new Float32Array(3 * 4096);
-  private trailCount = 0;
-  private trailRows = 0;
   private readonly note = document.createElement('div');
   private readonly follow: HTMLInputElement;
-  private readonly sunArrow: THREE.ArrowHelper;
+  /** The message sent for every change (the worker gets a copy; nothing new per frame). */
+  private readonly msg: { -readonly [K in keyof SceneMessage]: SceneMessage[K] } = { type: 'scene', state: new Float64Array(S.length), trail: null, resetTrail: true };
+  private readonly sun: [number, number, number] = [1, 0, 0];
+  private trailNew = new Float32Array(3 * 256);
+  private trailNewCount = 0;
+  private trailCount = 0;
+  private trailRows = 0;
+  private readonly trailLast = new THREE.Vector3();
   private drawnVersion = -1;
   private epoch = -1;
-  private needsRender = true;
+  private changed = true;
+  private stageVisible = false;
   /** Whether the camera has been put near the stage since the data source (re)started. */
   private placed = false;
+  /** The stage in the scene's frame (ECI turned to y-up). */
+  private readonly stageAt = new THREE.Vector3();
   private readonly previous = new THREE.Vector3();
-  private readonly now = new THREE.Vector3();
   private readonly turn = new THREE.Quaternion();
+  private readonly attitude = new THREE.Quaternion();
   private readonly offset = new THREE.Vector3();
   private readonly velocity = new THREE.Vector3();
 
   constructor(frame: PanelFrame) {
-    this.renderer = new THREE.WebGLRenderer({ antialias: false, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(devicePixelRatio);
-    this.renderer.setClearColor(0x05080b);
-    const canvas = this.renderer.domElement;
+    const canvas = this.canvas;
     canvas.dataset['testid'] = 'view3d-canvas';
     canvas.setAttribute('role', 'img');
     canvas.setAttribute('aria-label', '3D view of the Earth and the stage');
@@ -92,7 +91,7 @@ export class View3dPanel implements Panel {
       b.addEventListener('click', () => {
         go();
         this.controls.update();
-        this.needsRender = true;
+        this.changed = true;
       });
       presets.append(b);
     };
@@ -103,23 +102,11 @@ export class View3dPanel implements Panel {
       this.follow.checked = true;
       this.placed = false;
       this.lookAtEarth();
-      this.needsRender = true;
       this.drawnVersion = -1;
     });
     frame.body.append(canvas, this.note, tools, presets);
-
-    this.earth = new THREE.Mesh(new THREE.SphereGeometry(EARTH_RADIUS, 72, 48), new THREE.MeshPhongMaterial({ map: earthTexture(), shininess: 8 }));
-    this.eci.rotation.x = -Math.PI / 2;
-    this.eci.add(this.stage);
-    const trailGeometry = new THREE.BufferGeometry();
-    trailGeometry.setAttribute('position', new THREE.BufferAttribute(this.trailPositions, 3));
-    trailGeometry.setDrawRange(0, 0);
-    this.trail = new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({ color: 0xff8a65 }));
-    this.trail.frustumCulled = false;
-    this.eci.add(this.trail);
-    // A dim ambient light, so the night side shows a terminator and is still readable.
-    this.sunArrow = new THREE.ArrowHelper(new THREE.Vector3(1, 0, 0), new THREE.Vector3(), EARTH_RADIUS * 1.9, 0xffd54f, 0.9, 0.45);
-    this.scene.add(this.earth, this.eci, this.sun, this.sunArrow, new THREE.AmbientLight(0xffffff, 0.22), stars());
+    const offscreen = canvas.transferControlToOffscreen();
+    this.post({ type: 'init', canvas: offscreen, width: 1, height: 1, dpr: devicePixelRatio }, [offscreen]);
 
     this.camera.position.copy(HOME);
     this.controls = new OrbitControls(this.camera, canvas);
@@ -127,39 +114,59 @@ export class View3dPanel implements Panel {
     this.controls.minDistance = 0.3;
     this.controls.maxDistance = 400;
     this.controls.listenToKeyEvents(canvas);
-    this.controls.addEventListener('change', () => (this.needsRender = true));
-    this.follow.addEventListener('change', () => (this.needsRender = true));
+    this.controls.addEventListener('change', () => (this.changed = true));
   }
 
   resize(width: number, height: number): void {
-    this.renderer.setSize(Math.max(1, width), Math.max(1, height));
+    this.canvas.style.width = `${width}px`;
+    this.canvas.style.height = `${height}px`;
     this.camera.aspect = width / Math.max(1, height);
     this.camera.updateProjectionMatrix();
-    this.needsRender = true;
+    this.post({ type: 'resize', width, height, dpr: devicePixelRatio });
   }
 
   draw(sample: FrameSample): void {
     const store = sample.store;
     if (store.epoch !== this.epoch) {
       this.epoch = store.epoch;
-      this.trailCount = 0;
-      this.trailRows = 0;
+      this.resetTrail();
       this.placed = false;
     }
     if (sample.version !== this.drawnVersion) {
       this.drawnVersion = sample.version;
       this.place(store, sample.row);
-      this.needsRender = true;
+      this.changed = true;
     }
     this.controls.update();
-    if (!this.needsRender) return;
-    this.needsRender = false;
-    this.renderer.render(this.scene, this.camera);
+    if (this.changed) this.send();
   }
 
   dispose(): void {
     this.controls.dispose();
-    this.renderer.dispose();
+    this.worker.terminate();
+  }
+
+  private post(msg: ToView3d, transfer: Transferable[] = []): void {
+    this.worker.postMessage(msg, transfer);
+  }
+
+  /** The scene's inputs as they are now, and the trail points added since the last send. */
+  private send(): void {
+    this.changed = false;
+    const s = this.msg.state;
+    const c = this.camera;
+    c.position.toArray(s, S.camera);
+    c.quaternion.toArray(s, S.camera + 3);
+    s[S.stageVisible] = this.stageVisible ? 1 : 0;
+    this.msg.trail = this.trailNewCount > 0 ? this.trailNew.slice(0, 3 * this.trailNewCount) : null;
+    this.post(this.msg);
+    this.msg.resetTrail = false;
+    this.trailNewCount = 0;
+  }
+
+  private resetTrail(): void {
+    this.trailCount = this.trailRows = this.trailNewCount = 0;
+    this.msg.resetTrail = true;
   }
 
   private lookAtEarth(): void {
@@ -169,8 +176,8 @@ export class View3dPanel implements Panel {
   }
 
   private lookAtStage(): void {
-    if (!this.stage.visible) return this.lookAtEarth();
-    const at = this.stage.getWorldPosition(this.now);
+    if (!this.stageVisible) return this.lookAtEarth();
+    const at = this.stageAt;
     this.offset.copy(at).normalize().multiplyScalar(STAGE_DISTANCE);
     this.offset.y += STAGE_DISTANCE / 3;
     this.controls.target.copy(at);
@@ -180,8 +187,8 @@ export class View3dPanel implements Panel {
 
   /** The Earth and the stage in view: looking at their midpoint from far enough for both. */
   private fitBoth(): void {
-    if (!this.stage.visible) return this.lookAtEarth();
-    const at = this.stage.getWorldPosition(this.now);
+    if (!this.stageVisible) return this.lookAtEarth();
+    const at = this.stageAt;
     const mid = at.clone().multiplyScalar(0.5);
     const radius = Math.max(EARTH_RADIUS, mid.length() + EARTH_RADIUS) * 1.1;
     const distance = radius / Math.sin(((this.camera.fov / 2) * Math.PI) / 180);
@@ -195,15 +202,18 @@ export class View3dPanel implements Panel {
   private place(store: TelemetryStore, i: number): void {
     const cols = stateColumns(store);
     if (i < 0 || !cols) {
-      this.stage.visible = false;
+      this.stageVisible = false;
       this.note.textContent = i < 0 ? 'Waiting for data…' : 'No 22_Structure scPositionX/Y/Z in the data';
       return;
     }
+    const s = this.msg.state;
     const timeMs = store.times[i]! * 1000;
-    this.earth.rotation.y = earthRotationAngle(timeMs);
-    const s = sunDirection(timeMs);
-    this.sun.position.set(s[0] * 100, s[2] * 100, -s[1] * 100);
-    this.sunArrow.setDirection(this.offset.set(s[0], s[2], -s[1]));
+    s[S.earth] = earthRotationAngle(timeMs);
+    const sun = sunDirection(timeMs, this.sun);
+    // ECI to the scene's frame: (x, y, z) → (x, z, −y).
+    s[S.sun] = sun[0];
+    s[S.sun + 1] = sun[2];
+    s[S.sun + 2] = -sun[1];
 
     const col = (k: number) => store.column(k)[i]!;
     const [px, py, pz] = cols.pos;
@@ -211,24 +221,29 @@ export class View3dPanel implements Panel {
     const ry = col(py!);
     const rz = col(pz!);
     if (!Number.isFinite(rx + ry + rz)) return;
-    const previous = this.stage.getWorldPosition(this.previous);
-    this.stage.visible = true;
-    this.stage.position.set(rx / UNIT_M, ry / UNIT_M, rz / UNIT_M);
+    const previous = this.previous.copy(this.stageAt);
+    const wasVisible = this.stageVisible;
+    this.stageVisible = true;
+    s[S.stage] = rx / UNIT_M;
+    s[S.stage + 1] = ry / UNIT_M;
+    s[S.stage + 2] = rz / UNIT_M;
+    this.stageAt.set(rx / UNIT_M, rz / UNIT_M, -ry / UNIT_M);
     const q = cols.quat;
-    if (q && Number.isFinite(col(q[0]!) + col(q[1]!) + col(q[2]!) + col(q[3]!))) this.stage.quaternion.set(col(q[1]!), col(q[2]!), col(q[3]!), col(q[0]!));
+    if (q && Number.isFinite(col(q[0]!) + col(q[1]!) + col(q[2]!) + col(q[3]!))) this.attitude.set(col(q[1]!), col(q[2]!), col(q[3]!), col(q[0]!));
     else {
       // No attitude in the data (a result table): the long axis along the velocity.
       const [vx, vy, vz] = cols.vel;
-      this.stage.quaternion.setFromUnitVectors(BODY_X, this.velocity.set(col(vx!), col(vy!), col(vz!)).normalize());
+      this.attitude.setFromUnitVectors(BODY_X, this.velocity.set(col(vx!), col(vy!), col(vz!)).normalize());
     }
+    this.attitude.toArray(s, S.stage + 3);
     this.extendTrail(store, cols.pos, i + 1);
-    const now = this.stage.getWorldPosition(this.now);
+    const now = this.stageAt;
     if (!this.placed) {
       // First sight: behind the stage, looking at it and past it at the Earth.
       this.placed = true;
       this.camera.position.copy(now).addScaledVector(this.offset.copy(now).normalize(), 9).add(this.offset.set(0, 3, 0));
       this.controls.target.copy(now);
-    } else if (this.follow.checked) {
+    } else if (this.follow.checked && wasVisible) {
       // Carry the camera with the stage, its offset turned as the stage's direction from the
       // Earth turns: what the user framed (the stage, the Earth behind it) stays framed.
       this.turn.setFromUnitVectors(previous.normalize(), this.offset.copy(now).normalize());
@@ -241,36 +256,32 @@ export class View3dPanel implements Panel {
     this.note.textContent = `${isoStamp(timeMs)} UTC${step}   |r| − Rₑ ${alt.toFixed(0)} km`;
   }
 
+  /** Trail points (ECI, scene units) at least TRAIL_STEP apart, queued for the next send. */
   private extendTrail(store: TelemetryStore, pos: readonly number[], rows: number): void {
-    if (rows < this.trailRows) this.trailCount = this.trailRows = 0;
+    if (rows < this.trailRows) this.resetTrail();
     const cx = store.column(pos[0]!);
     const cy = store.column(pos[1]!);
     const cz = store.column(pos[2]!);
+    const last = this.trailLast;
     for (let i = this.trailRows; i < rows; i++) {
-      const x = cx![i]! / UNIT_M;
-      const y = cy![i]! / UNIT_M;
-      const z = cz![i]! / UNIT_M;
+      const x = cx[i]! / UNIT_M;
+      const y = cy[i]! / UNIT_M;
+      const z = cz[i]! / UNIT_M;
       if (!Number.isFinite(x + y + z)) continue;
-      const k = 3 * (this.trailCount - 1);
-      const far = this.trailCount === 0 || Math.hypot(x - this.trailPositions[k]!, y - this.trailPositions[k + 1]!, z - this.trailPositions[k + 2]!) >= TRAIL_STEP;
-      if (!far) continue;
-      if (3 * (this.trailCount + 1) > this.trailPositions.length) this.growTrail();
-      const at = 3 * this.trailCount++;
-      this.trailPositions[at] = x;
-      this.trailPositions[at + 1] = y;
-      this.trailPositions[at + 2] = z;
+      if (this.trailCount > 0 && Math.hypot(x - last.x, y - last.y, z - last.z) < TRAIL_STEP) continue;
+      if (3 * (this.trailNewCount + 1) > this.trailNew.length) {
+        const bigger = new Float32Array(this.trailNew.length * 2);
+        bigger.set(this.trailNew);
+        this.trailNew = bigger;
+      }
+      const at = 3 * this.trailNewCount++;
+      this.trailNew[at] = x;
+      this.trailNew[at + 1] = y;
+      this.trailNew[at + 2] = z;
+      this.trailCount++;
+      last.set(x, y, z);
     }
     this.trailRows = rows;
-    const attr = this.trail.geometry.getAttribute('position') as THREE.BufferAttribute;
-    attr.needsUpdate = true;
-    this.trail.geometry.setDrawRange(0, this.trailCount);
-  }
-
-  private growTrail(): void {
-    const bigger = new Float32Array(this.trailPositions.length * 2);
-    bigger.set(this.trailPositions);
-    this.trailPositions = bigger;
-    this.trail.geometry.setAttribute('position', new THREE.BufferAttribute(bigger, 3));
   }
 }
 
@@ -284,52 +295,6 @@ function stateColumns(store: TelemetryStore): StateColumns | undefined {
   if (!pos || !vel) return undefined;
   const quat = find(['wQuat', 'xQuat', 'yQuat', 'zQuat']);
   return quat ? { pos, vel, quat } : { pos, vel };
-}
-
-/** A stage of two tanks' length, a nozzle at −x; ~300 km long so it shows at orbit scale. */
-function makeStage(): THREE.Group {
-  const g = new THREE.Group();
-  const metal = new THREE.MeshPhongMaterial({ color: 0xd8dee3, shininess: 60 });
-  const tank = new THREE.Mesh(new THREE.CylinderGeometry(0.055, 0.055, 0.26, 24).rotateZ(-Math.PI / 2), metal);
-  const dome = new THREE.Mesh(new THREE.SphereGeometry(0.055, 24, 12, 0, 2 * Math.PI, 0, Math.PI / 2).rotateZ(-Math.PI / 2).translate(0.13, 0, 0), metal);
-  const nozzle = new THREE.Mesh(
-    new THREE.ConeGeometry(0.045, 0.1, 24, 1, true).rotateZ(-Math.PI / 2).translate(-0.18, 0, 0),
-    new THREE.MeshPhongMaterial({ color: 0x8d6e63, side: THREE.DoubleSide }),
-  );
-  g.add(tank, dome, nozzle);
-  g.visible = false;
-  return g;
-}
-
-function earthTexture(): THREE.CanvasTexture {
-  const c = document.createElement('canvas');
-  c.width = 2048;
-  c.height = 1024;
-  drawEquirectangular(c.getContext('2d')!, 0, 0, c.width, c.height, {
-    ocean: '#123a5a',
-    land: '#3d6b45',
-    coast: '#d7e6dc',
-    graticule: '#ffffff30',
-    lineWidth: 1.4,
-  });
-  const t = new THREE.CanvasTexture(c);
-  t.colorSpace = THREE.SRGBColorSpace;
-  return t;
-}
-
-/** A fixed star field: a backdrop that makes the camera's motion readable. */
-function stars(): THREE.Points {
-  const n = 1500;
-  const p = new Float32Array(3 * n);
-  let seed = 7;
-  const rnd = () => ((seed = (seed * 16807) % 2147483647) / 2147483647) * 2 - 1;
-  for (let i = 0; i < n; i++) {
-    const v = new THREE.Vector3(rnd(), rnd(), rnd()).normalize().multiplyScalar(900);
-    p.set([v.x, v.y, v.z], 3 * i);
-  }
-  const g = new THREE.BufferGeometry();
-  g.setAttribute('position', new THREE.BufferAttribute(p, 3));
-  return new THREE.Points(g, new THREE.PointsMaterial({ color: 0x8899aa, size: 1.2, sizeAttenuation: false }));
 }
 
 registerPanel({

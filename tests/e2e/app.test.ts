@@ -604,11 +604,14 @@ describe('browser MMI at full speed: first use, hold, console, layout, plots, fi
     await poll(async () => (await canvasVariety('[data-testid="view3d-canvas"]', [5, 8, 11])).filled).toBeGreaterThan(area * 0.12);
     // The Sun's direction: a yellow arrow from the Earth.
     await poll(() => countColour('[data-testid="view3d-canvas"]', [0xff, 0xd5, 0x4f], 30)).toBeGreaterThan(20);
-    const earth = await canvasHash('[data-testid="view3d-canvas"]').catch(() => 0);
-    await byId('view3d-fit').click();
-    await byId('view3d-reset').click();
-    expect(typeof earth).toBe('number');
+    // Fit moves the camera: the image changes (drawn by the 3D view's worker).
     await command('stop');
+    await poll(() => byId('run-state-state').textContent()).toBe('PAUSED');
+    await page.waitForTimeout(300);
+    const earth = await canvasHash('[data-testid="view3d-canvas"]');
+    await byId('view3d-fit').click();
+    await poll(() => canvasHash('[data-testid="view3d-canvas"]')).not.toBe(earth);
+    await byId('view3d-reset').click();
   });
 
   it('a failed Connect keeps the in-page simulation, its file and plots; remote controls say why they are off (7, 8)', async () => {

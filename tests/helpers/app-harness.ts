@@ -149,11 +149,16 @@ export function canvasVariety(page: Page, canvasSelector: string, background: re
   );
 }
 
-/** A digest of a 2D canvas's pixels, to tell whether the drawing changed. */
+/** A digest of a canvas's pixels (2D, WebGL or drawn by a worker), to tell whether the drawing changed. */
 export function canvasHash(page: Page, canvasSelector: string): Promise<number> {
   return page.evaluate((sel) => {
     const src = document.querySelector<HTMLCanvasElement>(sel)!;
-    const d = src.getContext('2d')!.getImageData(0, 0, src.width, src.height).data;
+    const c = document.createElement('canvas');
+    c.width = src.width;
+    c.height = src.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(src, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
     let h = 0;
     for (let i = 0; i < d.length; i += 4) h = (Math.imul(h, 31) + d[i]! + 7 * d[i + 1]! + 13 * d[i + 2]!) | 0;
     return h;
