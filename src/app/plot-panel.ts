@@ -9,7 +9,7 @@
  */
 import uPlot from 'uplot';
 import type { ColumnInfo } from '../../worker/protocol.js';
-import { decimate } from './decimate.js';
+import { Decimator } from './decimate.js';
 import { download, isoStamp } from './download.js';
 import { registerPanel, type FrameSample, type Panel, type PanelFrame } from './panels.js';
 import type { TelemetryStore } from './telemetry-store.js';
@@ -66,6 +66,10 @@ export class PlotPanel implements Panel {
   private readonly yZoom = new Map<string, [number, number]>();
   private size = { width: 400, height: 240 };
   private indexes: number[] = [];
+  private readonly ys: Float64Array[] = [];
+  /** The store's column count when indexes were looked up (subscriptions add columns). */
+  private indexedColumns = -1;
+  private readonly decimator = new Decimator();
   private readonly timeTool: HTMLButtonElement | undefined;
   private readonly logTool: HTMLButtonElement;
 
@@ -123,8 +127,14 @@ export class PlotPanel implements Panel {
 
   private data(n: number): uPlot.AlignedData {
     const store = this.store;
-    this.indexes = this.params.headers.map((h) => store.columns.findIndex((c) => c.header === h));
-    const ys = this.indexes.map((i) => (i < 0 ? nanColumn(n) : store.column(i)));
+    if (this.indexedColumns !== store.columns.length) {
+      this.indexedColumns = store.columns.length;
+      this.indexes = this.params.headers.map((h) => store.columns.findIndex((c) => c.header === h));
+    }
+    const ys = this.ys;
+    ys.length = this.indexes.length;
+    // Columns grow (new arrays) as rows arrive: looked up again every time, nothing allocated.
+    for (let k = 0; k < ys.length; k++) ys[k] = this.indexes[k]! < 0 ? nanColumn(n) : store.column(this.indexes[k]!);
     if (this.params.x) {
       const xi = store.columns.findIndex((c) => c.header === this.params.x);
       const xs = xi < 0 ? nanColumn(n) : store.column(xi);
@@ -139,8 +149,9 @@ export class PlotPanel implements Panel {
       return [null, ...ys.map((y) => [x, pick(y)])] as unknown as uPlot.AlignedData;
     }
     const t = store.times;
-    const [lo, hi] = this.zoom ?? [t[0] ?? 0, t[n - 1] ?? 0];
-    return decimate(t, ys, n, { lo, hi, buckets: Math.max(50, Math.round(this.plot.bbox.width / devicePixelRatio)) }) as uPlot.AlignedData;
+    const lo = this.zoom ? this.zoom[0] : (t[0] ?? 0);
+    const hi = this.zoom ? this.zoom[1] : (t[n - 1] ?? 0);
+    return this.decimator.run(t, ys, n, { lo, hi, buckets: Math.max(50, Math.round(this.plot.bbox.width / devicePixelRatio)), rowsKey: store.rowsVersion }) as unknown as uPlot.AlignedData;
   }
 
   /** (Re)creates the uPlot for the current options, keeping the data and the x zoom. */
@@ -291,7 +302,9 @@ export class PlotPanel implements Panel {
     const box = document.createElement('div');
     box.style.cssText = 'position:fixed;left:-10000px;top:0;';
     document.body.append(box);
-    const big = new uPlot({ ...this.options(scale, this.size), legend: { show: false } }, this.plot.data, box);
+    // A copy: the live plot's data are views the next frame's decimation writes over.
+    const data = this.plot.data.map((a) => (a ? Array.from(a as ArrayLike<number | null>) : a)) as uPlot.AlignedData;
+    const big = new uPlot({ ...this.options(scale, this.size), legend: { show: false } }, data, box);
     if (this.zoom) big.setScale('x', { min: this.zoom[0], max: this.zoom[1] });
     // uPlot sizes and draws in a microtask after construction.
     await new Promise((r) => setTimeout(r, 0));

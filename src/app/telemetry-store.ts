@@ -24,6 +24,8 @@ export class TelemetryStore {
   length = 0;
   /** Incremented on every change; panels redraw when it differs from what they drew. */
   version = 0;
+  /** Incremented when rows already kept change or move (reset, thinning, a new column), not when rows are added. */
+  rowsVersion = 0;
   /** Names the data source in panel titles (the input file or the opened table). */
   source = '';
   /** Keep one row in this many (1 until the budget is first reached). */
@@ -70,6 +72,7 @@ export class TelemetryStore {
     this.data = columns.map(() => new Float64Array(0));
     this.epoch = ++epochs;
     this.version++;
+    this.rowsVersion++;
   }
 
   /** A new column (a subscription); rows before it are NaN. */
@@ -77,6 +80,7 @@ export class TelemetryStore {
     this.columns.push(column);
     this.data.push(new Float64Array(this.capacity).fill(NaN));
     this.version++;
+    this.rowsVersion++;
     return this.columns.length - 1;
   }
 
@@ -128,6 +132,7 @@ export class TelemetryStore {
       for (let i = 0; i < n; i++) a[i] = a[2 * i]!;
     }
     this.length = n;
+    this.rowsVersion++;
     this.stride *= 2;
     this.arrived = 1;
     this.provisional = false;
