@@ -1,5 +1,9 @@
 // Bundles the node entry points (CLI, benchmarks) so osk-sim starts fast with plain node.
 import { build } from 'esbuild';
+import { readdirSync, rmSync } from 'node:fs';
+
+// Chunk names carry a content hash: drop the previous build's, which nothing imports any more.
+for (const f of readdirSync('dist', { withFileTypes: true }).filter((e) => e.isFile() && e.name.startsWith('chunk-'))) rmSync(`dist/${f.name}`);
 
 await build({
   entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts', bench: 'scripts/bench.ts', 'bench-server': 'scripts/bench-server.ts', 'sweep-thread': 'src/sweep/thread.ts', 'bench-sweep': 'scripts/bench-sweep.ts' },
@@ -11,6 +15,10 @@ await build({
   target: 'node20',
   sourcemap: true,
   logLevel: 'warning',
+  // A run loads only what it uses: the sweep, queue, parquet, server and console stacks are
+  // dynamic imports, split into chunks of their own.
+  splitting: true,
+  chunkNames: 'chunk-[hash]',
   // ws's optional native helpers are not installed; ws falls back to JS. BullMQ (and its Redis
   // client) load from node_modules, only for a distributed sweep.
   external: ['bufferutil', 'utf-8-validate', 'bullmq', 'ioredis'],

@@ -21,6 +21,12 @@ export interface Quirks {
   readonly firstRowAtUnixEpoch: boolean;
   /** Table: logOutput start/end are read but ignored (every step is written). */
   readonly logOutputWindowIgnored: boolean;
+  /**
+   * Kernel and ScStructure: nothing is passed on before the first step — subscribers see their own
+   * initial values in step 1 (the structure flies it without the engine's thrust while the tank
+   * already delivers the ignition flow), and the structure's outputs are unset in the first row.
+   */
+  readonly firstStepFromUnsetState: boolean;
   /** DEqSys: the error norm keeps only positive differences (Norm.NORM decrements negatives). */
   readonly normIgnoresNegative: boolean;
   /** TankT1: DEqSys may call the derivatives at most 4 times (IFMAX): one England step per time step. */
@@ -35,8 +41,12 @@ export interface Quirks {
   readonly splitNaNAtZeroDemand: boolean;
   /** TankT1: the first wall-mass rates start from M = 0 at t = −0.5 s. */
   readonly tankFirstWallRateFromZero: boolean;
+  /** TankT1: any outflow demand is met, also after the liquid is gone (its mass goes negative, then NaN). */
+  readonly tankDeliversWhenEmpty: boolean;
   /** TankT1: blowdown mode (manual §11.8.4) is never entered; gas pressures always come from the inlets. */
   readonly tankBlowdownNeverEnabled: boolean;
+  /** PRegT1: the outlet pressure follows the polynomial even above the inlet pressure (an emptied bottle still "feeds" the set point). */
+  readonly regulatorAboveInletPressure: boolean;
   /** FluidFlowValve: the pressure drop divides by a fixed 5.0 kg/s instead of referenceMassFlow. */
   readonly valveFixedReferenceFlow: boolean;
   /** FluidFlowValve and Engine: `localtime` gains 0.5 per time step whatever the step size. */
@@ -47,6 +57,8 @@ export interface Quirks {
   readonly engineOffPlaceholderThrust: boolean;
   /** Engine: a spurious ε/t1 term in the Newton derivative of the exit-pressure iteration. */
   readonly engineNewtonSpuriousTerm: boolean;
+  /** Engine: the c* and κ polynomials evaluated at any O/F, far outside the range they were fitted over. */
+  readonly engineFitsUnbounded: boolean;
   /** Engine atmosphere: lower-stratosphere pressure constant 22.56 kPa (NASA's model has 22.65). */
   readonly atmosphereStratosphere2256: boolean;
   /** ScStructure: the "RK4" is semi-implicit Euler with gravity held over the step. */
@@ -57,6 +69,8 @@ export interface Quirks {
   readonly thrustAlongDisplacement: boolean;
   /** ScStructure: the end-of-step state goes to ECEF with the start-of-step time. */
   readonly ecefFromStartOfStepTime: boolean;
+  /** ScStructure: ECI→ECEF turns by GMST after the nutation matrix (no equation of the equinoxes). */
+  readonly ecefByMeanSiderealTime: boolean;
   /** ScStructure: TT − TAI written 32.194 s, and GPS − UTC fixed at 15 s. */
   readonly ttMinusTaiTypo: boolean;
   /** ScStructure: Bowring's first eccentricity cut to 0.08181919. */
@@ -77,6 +91,7 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   fixedAccuracy: true,
   firstRowAtUnixEpoch: true,
   logOutputWindowIgnored: true,
+  firstStepFromUnsetState: true,
   normIgnoresNegative: true,
   tankIntegratorFourCalls: true,
   truncatedPi: true,
@@ -85,16 +100,20 @@ export const OSK37_QUIRKS: Quirks = Object.freeze({
   splitNaNAtZeroDemand: true,
   tankFirstWallRateFromZero: true,
   tankBlowdownNeverEnabled: true,
+  tankDeliversWhenEmpty: true,
+  regulatorAboveInletPressure: true,
   valveFixedReferenceFlow: true,
   clockHalfSecondPerStep: true,
   controllerRamp500s: true,
   engineOffPlaceholderThrust: true,
   engineNewtonSpuriousTerm: true,
+  engineFitsUnbounded: true,
   atmosphereStratosphere2256: true,
   structureSemiImplicitEuler: true,
   structureMassConstant: true,
   thrustAlongDisplacement: true,
   ecefFromStartOfStepTime: true,
+  ecefByMeanSiderealTime: true,
   ttMinusTaiTypo: true,
   truncatedEccentricity: true,
   gravityClockFromWallClock: true,

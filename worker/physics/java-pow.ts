@@ -124,11 +124,14 @@ for (let j = 0; j < EXP_TABLE_SIZE; j++) {
 }
 
 /**
- * R = exp(ah + al) for |ah| ≤ MAX_EXP_ARG: exp(z) = 2^(k/64)·exp(r) with |r| ≤ ln2/128, the
- * power of two from the table, exp(r) − 1 = r + r²/2 (double-double) + r³·(…) (double). About
- * 2^-75 relative, far inside what the final rounding needs.
+ * R = exp(R[0] + R[1]) for |R[0]| ≤ MAX_EXP_ARG: exp(z) = 2^(k/64)·exp(r) with |r| ≤ ln2/128,
+ * the power of two from the table, exp(r) − 1 = r + r²/2 (double-double) + r³·(…) (double). About
+ * 2^-75 relative, far inside what the final rounding needs. The argument comes in R, not as
+ * parameters: a call that V8 does not inline would box them.
  */
-function ddExp(ah: number, al: number): void {
+function ddExp(): void {
+  const ah = R[0]!;
+  const al = R[1]!;
   const k = Math.round(ah * (EXP_TABLE_SIZE * INV_LN2));
   twoSum(ah - k * LN2_64_A, -k * LN2_64_B);
   const r0 = R[0];
@@ -160,12 +163,18 @@ export function javaPowInt(x: number, n: number): number {
   if (n === 0) return 1;
   if (n === 1) return x;
   if (n === 2) return x * x;
+  // twoProd written out (and x split once): a call would box its doubles.
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
   let hi = x;
   let lo = 0;
   for (let k = 1; k < n; k++) {
-    twoProd(hi, x);
-    const p = R[0];
-    const e = R[1] + lo * x;
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
     hi = p + e;
     lo = e - (hi - p);
   }
@@ -179,21 +188,58 @@ export function javaPowInt(x: number, n: number): number {
  * which yields the same roundings as computing every power afresh.
  */
 export function javaPowSeries(c: readonly number[], x: number): number {
-  let s = 0;
+  const n = c.length;
+  if (n === 0) return 0;
+  let s = 0 + c[0]! * 1;
+  if (n === 1) return s;
+  s = s + c[1]! * x;
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
   let hi = x;
   let lo = 0;
-  for (let i = 0; i < c.length; i++) {
-    if (i === 0) s = s + c[0]! * 1;
-    else if (i === 1) s = s + c[1]! * x;
-    else {
-      twoProd(hi, x);
-      const p = R[0];
-      const e = R[1] + lo * x;
-      hi = p + e;
-      lo = e - (hi - p);
-      s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
-    }
+  for (let i = 2; i < n; i++) {
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
+    hi = p + e;
+    lo = e - (hi - p);
+    s = s + c[i]! * (Number.isFinite(hi) ? hi : Math.pow(x, i));
   }
+  return s;
+}
+
+/**
+ * out[i] = x^i for i = 0 … n, the powers javaPowSeries uses (each correctly rounded, as javaPowInt
+ * gives it: x·x for i = 2 is the carried product rounded once), so that several polynomials in x
+ * or several powers of it share one evaluation.
+ */
+export function javaPowers(x: number, n: number, out: Float64Array): void {
+  out[0] = 1;
+  if (n >= 1) out[1] = x;
+  let t = SPLIT * x;
+  const xh = t - (t - x);
+  const xl = x - xh;
+  let hi = x;
+  let lo = 0;
+  for (let i = 2; i <= n; i++) {
+    const p = hi * x;
+    t = SPLIT * hi;
+    const hh = t - (t - hi);
+    const hl = hi - hh;
+    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
+    hi = p + e;
+    lo = e - (hi - p);
+    out[i] = Number.isFinite(hi) ? hi : Math.pow(x, i);
+  }
+}
+
+/** Σ c[i]·x^i in index order from javaPowers' table of x (javaPowSeries with the powers given). */
+export function seriesOfPowers(c: readonly number[], powers: Float64Array): number {
+  let s = 0;
+  for (let i = 0; i < c.length; i++) s = s + c[i]! * powers[i]!;
   return s;
 }
 
@@ -210,7 +256,9 @@ export function javaPow(x: number, y: number): number {
   if (y === 0.5) return Math.sqrt(x);
   // ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double.
   const l0 = Math.log(x);
-  ddExp(l0, 0);
+  R[0] = l0;
+  R[1] = 0;
+  ddExp();
   const d = (x - R[0] - R[1]) / R[0];
   const lh = l0 + (d - 0.5 * d * d);
   const ll = d - 0.5 * d * d - (lh - l0);
@@ -218,6 +266,8 @@ export function javaPow(x: number, y: number): number {
   const ph = R[0] + (R[1] + y * ll);
   const pl = R[1] + y * ll - (ph - R[0]);
   if (!(Math.abs(ph) <= MAX_EXP_ARG)) return Math.pow(x, y);
-  ddExp(ph, pl);
+  R[0] = ph;
+  R[1] = pl;
+  ddExp();
   return R[0] + R[1];
 }
