@@ -113,7 +113,8 @@ export class Studio {
     this.text = text;
     for (const l of this.textListeners) l(origin);
     clearTimeout(this.timer);
-    this.timer = setTimeout(() => this.analyse(), origin === 'load' ? 0 : ANALYSE_DELAY_MS);
+    // Checked and laid out only while a panel shows the analysis (see onAnalysis).
+    if (this.analysisListeners.size) this.timer = setTimeout(() => this.analyse(), origin === 'load' ? 0 : ANALYSE_DELAY_MS);
   }
 
   private analyse(): void {
@@ -150,8 +151,13 @@ export class Studio {
     return () => this.textListeners.delete(l);
   }
 
+  /** Listens to the analysis; the first listener has the text analysed if it was not yet. */
   onAnalysis(l: (a: Analysis) => void): () => void {
     this.analysisListeners.add(l);
+    if (this.text && this.analysis?.text !== this.text) {
+      clearTimeout(this.timer);
+      this.timer = setTimeout(() => this.analyse(), 0);
+    }
     return () => this.analysisListeners.delete(l);
   }
 

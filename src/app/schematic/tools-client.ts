@@ -11,16 +11,20 @@ export interface CatalogueResult {
 type DistributiveOmit<T, K extends PropertyKey> = T extends unknown ? Omit<T, K> : never;
 
 export class ToolsClient {
-  private readonly worker = new Worker(new URL('../../../worker/diagram/tools-worker.ts', import.meta.url), { type: 'module' });
+  /** Started on the first request: the page's start does not wait on ~2 MB of tools. */
+  private started: Worker | undefined;
   private nextId = 1;
   private readonly pending = new Map<number, (reply: ToolsReply) => void>();
 
-  constructor() {
-    this.worker.onmessage = (e: MessageEvent<ToolsReply>) => {
+  private get worker(): Worker {
+    if (this.started) return this.started;
+    const w = new Worker(new URL('../../../worker/diagram/tools-worker.ts', import.meta.url), { type: 'module' });
+    w.onmessage = (e: MessageEvent<ToolsReply>) => {
       this.pending.get(e.data.id)?.(e.data);
       this.pending.delete(e.data.id);
     };
-    this.worker.onerror = (e) => console.error(`tools worker: ${e.message}`);
+    w.onerror = (e) => console.error(`tools worker: ${e.message}`);
+    return (this.started = w);
   }
 
   async catalogue(examples: readonly string[]): Promise<CatalogueResult> {
