@@ -94,7 +94,8 @@ export class TelemetryStore {
       if (timesMs[r] === 0) continue;
       const keep = this.arrived++ % this.stride === 0;
       if (!this.provisional) {
-        if (this.length === this.maxRows()) this.halve();
+        // ≥, and again: a column added to a full store lowers the row limit below the length.
+        while (this.length >= this.maxRows()) this.halve();
         this.reserve(this.length + 1);
         this.length++;
       }
@@ -138,9 +139,14 @@ export class TelemetryStore {
     this.provisional = false;
   }
 
+  /**
+   * Room for n rows. The first time, for the whole budget at once: growing step by step copied
+   * every column at each doubling (tens of MB in one frame, near the end), and untouched pages
+   * of a large typed array cost no memory until rows are written to them.
+   */
   private reserve(n: number): void {
     if (n <= this.capacity) return;
-    const cap = Math.min(Math.max(n, this.capacity * 2, 1024), Math.max(n, this.maxRows()));
+    const cap = Math.max(n, this.maxRows());
     this.timeData = grow(this.timeData, cap);
     this.stepData = grow(this.stepData, cap);
     this.data = this.data.map((d) => grow(d, cap));
