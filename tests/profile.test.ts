@@ -70,6 +70,8 @@ const FLIPS: Partial<Record<QuirkName, FlipCase>> = {
   atmosphereStratosphere2256: { ...ENGINE_ON, steps: 1, sets: ['20_Engine.alt=20000'] },
   // The engine held at 80 %: the propellant runs out at ~470 s.
   tankDeliversWhenEmpty: { base: 'corrected', fixture: 'engine-on', steps: 240, sets: ['21_EngineController.controlRangeMin=0.8'] },
+  // Bottles at 240 and 255 bar: the split factor runs past 1 at step 2.
+  junctionSplitUnbounded: { ...ENGINE_ON, steps: 2, sets: ['00_HPBottle.ptotal=240', '01_HPBottle.ptotal=255'] },
   // Bottles at 40 bar fall below the regulators' 18.8 bar after ~40 s.
   regulatorAboveInletPressure: { ...ENGINE_ON, steps: 30, sets: ['00_HPBottle.ptotal=40', '01_HPBottle.ptotal=40'] },
   // Supply closed: both regulators deliver 8 bar, below the tank's 18 bar.
@@ -118,6 +120,28 @@ describe('physics profiles', () => {
     expect(table.split('\n')[0]).toMatch(/^OpenSimKit output file created by .*, physics corrected$/);
     // The first row carries the mission start time, not 1970.
     expect(table.split('\n')[8]).toMatch(/^2010-03-01T22:55:00\.000\t/);
+  });
+
+  it("logOutput's window cuts the table, not the telemetry: frames go on past its end", () => {
+    const sim = load('engine-on', CORRECTED_PROFILE);
+    let table = '';
+    sim.onTable((c) => (table += c));
+    const frames: number[] = [];
+    sim.onFrame((f) => frames.push(f.timeMs));
+    sim.start();
+    for (let i = 0; i < 150; i++) sim.step();
+    sim.finish();
+    const start = Date.parse('2010-03-01T22:55:00.000Z');
+    const rows = table.split('\n').filter((l) => /^\d{4}-/.test(l)).map((l) => (Date.parse(`${l.slice(0, 23)}Z`) - start) / 1000);
+    // logOutput start="0.0" end="250.0" factor="1": one row per step up to 250 s.
+    expect([rows[0], rows[rows.length - 1], rows.length]).toEqual([0, 250, 126]);
+    expect([frames.length, (frames[frames.length - 1]! - start) / 1000]).toEqual([151, 300]);
+  });
+
+  it('the bundled inputs in work/ log the whole run (logOutput end 1e9 s)', () => {
+    for (const f of readdirSync(join(ROOT, 'work')).filter((n) => n.endsWith('.xml'))) {
+      expect(readFileSync(join(ROOT, 'work', f), 'utf8'), f).toMatch(/<logOutput start="0\.0" end="1\.0E9"/);
+    }
   });
 
   it('the README table lists exactly the quirk switches', () => {

@@ -4,6 +4,7 @@
  * 40 bar from 0 to 320 bar, linear in p between two nodes.
  */
 import type { SimLog } from '../kernel/log.js';
+import * as det from './det-math.js';
 
 /** KOEFF[power][pressure node]; node j sits at 40·j bar. */
 const KOEFF: readonly (readonly number[])[] = [
@@ -59,7 +60,7 @@ function nodePolynomial(j: number, log?: SimLog): number {
 export function jouleKelvinCoefficient(pBar: number, tK: number, log?: SimLog): number {
   const node = javaInt(pBar / NODE_STEP_BAR + 1);
   const lo = node <= NODES - 1 ? node - 1 : NODES - 2;
-  for (let i = 0; i < POWERS; i++) T_POWERS[i] = Math.pow(tK, i);
+  for (let i = 0; i < POWERS; i++) T_POWERS[i] = det.pow(tK, i);
   const p1 = nodePolynomial(lo, log);
   const p2 = nodePolynomial(lo + 1, log);
   const jkc = p1 + ((p2 - p1) * (pBar - (node - 1) * NODE_STEP_BAR)) / NODE_STEP_BAR;

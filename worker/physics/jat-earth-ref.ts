@@ -5,9 +5,10 @@
  * Written from the jar's algorithm and constants, with the floating-point operations in JAT's order.
  */
 import { zeroMat3, type Mat3 } from './mat3.js';
+import * as det from './det-math.js';
 
 /** JAT's MathUtils.PI = Math.acos(-1). */
-const PI = Math.acos(-1);
+const PI = det.acos(-1);
 const DEG2RAD = PI / 180.0;
 const ARCSEC2RAD = PI / 648000.0;
 const PI2 = 2.0 * PI;
@@ -87,8 +88,8 @@ export class JatTime {
 
 /** JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3). */
 function rotationInto(axis: 1 | 2 | 3, angle: number, r: Mat3): Mat3 {
-  const c = Math.cos(angle);
-  const s = Math.sin(angle);
+  const c = det.cos(angle);
+  const s = det.sin(angle);
   const ms = -1.0 * s;
   const [r0, r1, r2] = r;
   if (axis === 1) {
@@ -305,8 +306,8 @@ export class JatEarthRef {
     const c = NUTATION_TERMS;
     for (let i = 0; i < c.length; i += NUTATION_WIDTH) {
       const arg = (c[i]! * l + c[i + 1]! * lp + c[i + 2]! * f + c[i + 3]! * d + c[i + 4]! * om) * ARCSEC2RAD;
-      dpsi += (c[i + 5]! + c[i + 6]! * t) * Math.sin(arg);
-      deps += (c[i + 7]! + c[i + 8]! * t) * Math.cos(arg);
+      dpsi += (c[i + 5]! + c[i + 6]! * t) * det.sin(arg);
+      deps += (c[i + 7]! + c[i + 8]! * t) * det.cos(arg);
     }
     this.dpsi = 1.0e-5 * dpsi * ARCSEC2RAD;
     this.deps = 1.0e-5 * deps * ARCSEC2RAD;
@@ -325,8 +326,8 @@ export class JatEarthRef {
   eqnEquinox(mjdTt: number): number {
     this.nutAngles(mjdTt);
     return (
-      this.dpsi * Math.cos(this.meanObliquity(mjdTt)) +
-      (0.002649 * Math.sin(this.Om) + 6.3e-5 * Math.sin(2.0 * this.Om)) * ARCSEC2RAD
+      this.dpsi * det.cos(this.meanObliquity(mjdTt)) +
+      (0.002649 * det.sin(this.Om) + 6.3e-5 * det.sin(2.0 * this.Om)) * ARCSEC2RAD
     );
   }
 
