@@ -3,25 +3,407 @@
  * ECMAScript leaves Math.sin, cos, exp, log, pow… implementation-defined, and they do differ:
  * between Node 20's V8 and Debian's Chromium 156 in the last bit for 0.1–18 % of inputs
  * (tests/determinism.test.ts), so one input gave different tables in the browser and the CLI.
- * These are the fdlibm algorithms as ported by stdlib (pure IEEE-754 arithmetic, no engine
- * intrinsics); Math.sqrt, abs, floor, round, min, max are exact by the standard and stay.
+ * The results are those of stdlib's fdlibm ports (pure IEEE-754 arithmetic, no engine
+ * intrinsics); Math.sqrt, abs, floor, round, trunc, min, max are exact by the standard and stay.
+ *
+ * sin, cos, sincos, exp, log and pow are our own code of the same fdlibm algorithms, written so
+ * that V8 keeps every double unboxed in registers (stdlib's calls box doubles into heap numbers
+ * across its non-inlined helpers: 48–160 B per call, most of a warm step's allocation). Their
+ * rare paths (huge sin/cos arguments, subnormal or overflowing results, pow's special operands)
+ * call stdlib itself, so the result is stdlib's everywhere; tests/det-math.test.ts checks every
+ * bit against stdlib over millions of inputs.
  */
 import acos from '@stdlib/math-base-special-acos';
 import atan from '@stdlib/math-base-special-atan';
 import atan2 from '@stdlib/math-base-special-atan2';
-import cos from '@stdlib/math-base-special-cos';
-import exp from '@stdlib/math-base-special-exp';
+import stdlibCos from '@stdlib/math-base-special-cos';
+import stdlibExp from '@stdlib/math-base-special-exp';
 import expm1 from '@stdlib/math-base-special-expm1';
-import log from '@stdlib/math-base-special-ln';
+import stdlibLog from '@stdlib/math-base-special-ln';
 import log10 from '@stdlib/math-base-special-log10';
 import fdlibmPow from '@stdlib/math-base-special-pow';
-import sin from '@stdlib/math-base-special-sin';
+import stdlibSin from '@stdlib/math-base-special-sin';
 
-export { acos, atan, atan2, cos, exp, expm1, log, log10, sin };
+export { acos, atan, atan2, expm1, log10 };
+
+// One shared view of a double's words (little-endian, as on every engine we run on): index 1 is
+// the high word (sign, exponent, top of the significand), index 0 the low word.
+const F64 = new Float64Array(1);
+const U32 = new Uint32Array(F64.buffer);
+F64[0] = 1;
+if (U32[1] !== 0x3ff00000) throw new Error('det-math: big-endian doubles are not supported');
+
+function highWord(x: number): number {
+  F64[0] = x;
+  return U32[1]! | 0;
+}
+function fromWords(high: number, low: number): number {
+  U32[1] = high;
+  U32[0] = low;
+  return F64[0]!;
+}
+function withHighWord(x: number, high: number): number {
+  F64[0] = x;
+  U32[1] = high;
+  return F64[0]!;
+}
+function withZeroLowWord(x: number): number {
+  F64[0] = x;
+  U32[0] = 0;
+  return F64[0]!;
+}
+
+// ---- sin, cos ----------------------------------------------------------------------------
+
+const PIO4_HIGH = 0x3fe921fb; // |x| ≤ π/4 needs no reduction
+const EXP_MASK_HIGH = 0x7ff00000;
+/** Above this high word (|x| ≳ 2^19·π/2) stdlib reduces with the 1584-bit 2/π table. */
+const MEDIUM_HIGH = 0x413921fb;
+const INVPIO2 = 6.36619772367581382433e-1;
+const PIO2_1 = 1.57079632673412561417e0; // first 33 bits of π/2
+const PIO2_1T = 6.07710050650619224932e-11; // π/2 − PIO2_1
+const PIO2_2 = 6.0771005063039659766e-11; // next 33 bits
+const PIO2_2T = 2.02226624879595063154e-21;
+const PIO2_3 = 2.0222662487111664558e-21; // next 33 bits
+const PIO2_3T = 8.47842766036889956997e-32;
+
+/** x reduced to y0 + y1 in [−π/4, π/4] by reduceMedium/reduce (no allocation per call). */
+const REDUCED = new Float64Array(2);
+
+/** Cody–Waite reduction by n·π/2 in three steps, as far as cancellation needs (fdlibm __ieee754_rem_pio2). */
+function reduceMedium(x: number, ix: number): number {
+  const n = Math.round(x * INVPIO2);
+  let r = x - n * PIO2_1;
+  let w = n * PIO2_1T;
+  const j = ix >> 20;
+  let y0 = r - w;
+  if (j - ((highWord(y0) >> 20) & 0x7ff) > 16) {
+    let t = r;
+    w = n * PIO2_2;
+    r = t - w;
+    w = n * PIO2_2T - (t - r - w);
+    y0 = r - w;
+    if (j - ((highWord(y0) >> 20) & 0x7ff) > 49) {
+      t = r;
+      w = n * PIO2_3;
+      r = t - w;
+      w = n * PIO2_3T - (t - r - w);
+      y0 = r - w;
+    }
+  }
+  REDUCED[0] = y0;
+  REDUCED[1] = r - y0 - w;
+  return n | 0;
+}
+
+/** One subtraction of k·π/2 (k = 1…4) for |x| < 9π/4, as fdlibm does before the general case. */
+function reduceBy(x: number, k: number, positive: boolean): number {
+  const tail = k * PIO2_1T;
+  if (positive) {
+    const z = x - k * PIO2_1;
+    const y0 = z - tail;
+    REDUCED[0] = y0;
+    REDUCED[1] = z - y0 - tail;
+    return k;
+  }
+  const z = x + k * PIO2_1;
+  const y0 = z + tail;
+  REDUCED[0] = y0;
+  REDUCED[1] = z - y0 + tail;
+  return -k;
+}
+
+/** Quadrant of x with the remainder in REDUCED, for π/4 < |x| < 2^19·π/2 (ix = |high word|). */
+function reduce(x: number, hx: number, ix: number): number {
+  const positive = hx > 0;
+  if (ix <= 0x400f6a7a) {
+    // |x| ≤ 5π/4
+    if ((ix & 0xfffff) === 0x921fb) return reduceMedium(x, ix); // near a multiple of π/2: cancellation
+    return reduceBy(x, ix <= 0x4002d97c ? 1 : 2, positive);
+  }
+  if (ix <= 0x401c463b) {
+    // |x| ≤ 9π/4
+    if (ix <= 0x4015fdbc) {
+      if (ix === 0x4012d97c) return reduceMedium(x, ix);
+      return reduceBy(x, 3, positive);
+    }
+    if (ix === 0x401921fb) return reduceMedium(x, ix);
+    return reduceBy(x, 4, positive);
+  }
+  return reduceMedium(x, ix);
+}
+
+/** sin(x + y) on [−π/4, π/4], y the tail of x (fdlibm __kernel_sin). */
+function kernelSin(x: number, y: number): number {
+  const z = x * x;
+  const w = z * z;
+  const r =
+    8.33333333332248946124e-3 +
+    z * (-1.98412698298579493134e-4 + z * 2.75573137070700676789e-6) +
+    z * w * (-2.50507602534068634195e-8 + z * 1.58969099521155010221e-10);
+  const v = z * x;
+  if (y === 0) return x + v * (-1.66666666666666324348e-1 + z * r);
+  return x - (z * (0.5 * y - v * r) - y - v * -1.66666666666666324348e-1);
+}
+
+/** cos(x + y) on [−π/4, π/4] (fdlibm __kernel_cos). */
+function kernelCos(x: number, y: number): number {
+  const z = x * x;
+  let w = z * z;
+  let r = z * (0.0416666666666666 + z * (-0.001388888888887411 + z * 0.00002480158728947673));
+  r += w * w * (-2.7557314351390663e-7 + z * (2.087572321298175e-9 + z * -1.1359647557788195e-11));
+  const hz = 0.5 * z;
+  w = 1 - hz;
+  return w + (1 - w - hz + (z * r - x * y));
+}
+
+export function sin(x: number): number {
+  const hx = highWord(x);
+  const ix = hx & 0x7fffffff;
+  if (ix <= PIO4_HIGH) return ix < 0x3e500000 ? x : kernelSin(x, 0);
+  if (ix >= MEDIUM_HIGH) return stdlibSin(x); // huge, ∞ or NaN
+  const n = reduce(x, hx, ix);
+  const y0 = REDUCED[0]!;
+  const y1 = REDUCED[1]!;
+  switch (n & 3) {
+    case 0:
+      return kernelSin(y0, y1);
+    case 1:
+      return kernelCos(y0, y1);
+    case 2:
+      return -kernelSin(y0, y1);
+    default:
+      return -kernelCos(y0, y1);
+  }
+}
+
+export function cos(x: number): number {
+  const hx = highWord(x);
+  const ix = hx & 0x7fffffff;
+  if (ix <= PIO4_HIGH) return ix < 0x3e400000 ? 1 : kernelCos(x, 0);
+  if (ix >= MEDIUM_HIGH) return stdlibCos(x);
+  const n = reduce(x, hx, ix);
+  const y0 = REDUCED[0]!;
+  const y1 = REDUCED[1]!;
+  switch (n & 3) {
+    case 0:
+      return kernelCos(y0, y1);
+    case 1:
+      return -kernelSin(y0, y1);
+    case 2:
+      return -kernelCos(y0, y1);
+    default:
+      return kernelSin(y0, y1);
+  }
+}
+
+/** out[0] = sin(x), out[1] = cos(x), one argument reduction for both; bit for bit sin(x), cos(x). */
+export function sincos(x: number, out: Float64Array): void {
+  const hx = highWord(x);
+  const ix = hx & 0x7fffffff;
+  if (ix <= PIO4_HIGH) {
+    out[0] = ix < 0x3e500000 ? x : kernelSin(x, 0);
+    out[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
+    return;
+  }
+  if (ix >= MEDIUM_HIGH) {
+    out[0] = stdlibSin(x);
+    out[1] = stdlibCos(x);
+    return;
+  }
+  const n = reduce(x, hx, ix);
+  const s = kernelSin(REDUCED[0]!, REDUCED[1]!);
+  const c = kernelCos(REDUCED[0]!, REDUCED[1]!);
+  switch (n & 3) {
+    case 0:
+      out[0] = s;
+      out[1] = c;
+      return;
+    case 1:
+      out[0] = c;
+      out[1] = -s;
+      return;
+    case 2:
+      out[0] = -s;
+      out[1] = -c;
+      return;
+    default:
+      out[0] = -c;
+      out[1] = s;
+  }
+}
+
+// ---- exp, log ----------------------------------------------------------------------------
+
+const LN2_HI = 6.9314718036912381649e-1;
+const LN2_LO = 1.90821492927058770002e-10;
+const LOG2_E = 1.442695040888963387;
+
+/** e^x: x = k·ln2 + r, e^r by a rational fit, times 2^k (stdlib's exp; its edge cases go to it). */
+export function exp(x: number): number {
+  if (!(x > -708 && x < 709)) return stdlibExp(x); // NaN, ±∞, overflow, subnormal results
+  if (x > -3.725290298461914e-9 && x < 3.725290298461914e-9) return 1 + x; // |x| < 2^-28
+  const k = Math.trunc(x < 0 ? LOG2_E * x - 0.5 : LOG2_E * x + 0.5);
+  const hi = x - k * LN2_HI;
+  const lo = k * LN2_LO;
+  const r = hi - lo;
+  const t = r * r;
+  const c =
+    r -
+    t *
+      (0.16666666666666602 +
+        t *
+          (-0.0027777777777015593 +
+            t * (0.00006613756321437934 + t * (-0.0000016533902205465252 + t * 4.1381367970572385e-8))));
+  const y = 1 - (lo - (r * c) / (2 - c) - hi);
+  // y·2^k: |k| ≤ 1022 and y in (0.7, 1.5), so the result is normal and the exponent just shifts.
+  return withHighWord(y, highWord(y) + (k << 20));
+}
+
+/** Natural logarithm (fdlibm __ieee754_log, as stdlib's ln). */
+export function log(x: number): number {
+  let hx = highWord(x);
+  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH) return stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
+  let k = (hx >> 20) - 1023;
+  hx &= 0xfffff;
+  const i = (hx + 0x95f64) & 0x100000; // normalise x into [√2/2, √2)
+  const f = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+  k += i >> 20;
+  if ((0xfffff & (2 + hx)) < 3) {
+    // |f| < 2^-20
+    if (f === 0) return k === 0 ? 0 : k * LN2_HI + k * LN2_LO;
+    const r = f * f * (0.5 - 0.33333333333333333 * f);
+    return k === 0 ? f - r : k * LN2_HI - (r - k * LN2_LO - f);
+  }
+  const s = f / (2 + f);
+  const z = s * s;
+  const w = z * z;
+  const t1 = w * (0.3999999999940942 + w * (0.22222198432149784 + w * 0.15313837699209373));
+  const t2 = z * (0.6666666666666735 + w * (0.2857142874366239 + w * (0.1818357216161805 + w * 0.14798198605116586)));
+  const r = t2 + t1;
+  if (((hx - 0x6147a) | (0x6b851 - hx)) > 0) {
+    const hfsq = 0.5 * f * f;
+    return k === 0 ? f - (hfsq - s * (hfsq + r)) : k * LN2_HI - (hfsq - (s * (hfsq + r) + k * LN2_LO) - f);
+  }
+  return k === 0 ? f - s * (f - r) : k * LN2_HI - (s * (f - r) - k * LN2_LO - f);
+}
+
+// ---- pow ---------------------------------------------------------------------------------
+
+const CP = 9.61796693925975554329e-1; // 2/(3·ln2)
+const CP_HI = 9.61796700954437255859e-1;
+const CP_LO = -7.02846165095275826516e-9;
+const DP_HI = 5.84962487220764160156e-1; // log2(1.5)
+const DP_LO = 1.35003920212974897128e-8;
+const POW_LN2 = 6.93147180559945309417e-1;
+const POW_LN2_HI = 6.93147182464599609375e-1;
+const POW_LN2_LO = -1.90465429995776804525e-9;
+
+/**
+ * x^y for finite normal x > 0, x ≠ 1 and |y| < 2^31 (fdlibm __ieee754_pow's general case): log2(x)
+ * in extra precision as t1 + t2, y·log2(x) as hp + lp, then 2^(hp+lp). Anything it cannot finish
+ * exactly as stdlib does (overflow, underflow, a subnormal result) goes to stdlib.
+ */
+function powPositive(x: number, y: number, ahx: number): number {
+  // log2(x) = n + log2(ax), ax in [1, 2) scaled to near 1 or 1.5
+  let n = (ahx >> 20) - 1023;
+  const j = ahx & 0xfffff;
+  let hax = j | 0x3ff00000;
+  let k = 0;
+  if (j <= 0x3988e) k = 0;
+  else if (j < 0xbb67a) k = 1;
+  else {
+    n += 1;
+    hax -= 0x00100000;
+  }
+  const ax = withHighWord(x, hax);
+  const bp = k === 0 ? 1 : 1.5;
+  let u = ax - bp;
+  let v = 1 / (ax + bp);
+  const ss = u * v;
+  const hs = withZeroLowWord(ss);
+  let ht = fromWords(((hax >> 1) | 0x20000000) + 0x00080000 + (k << 18), 0);
+  let lt = ax - (ht - bp);
+  const ls = v * (u - hs * ht - hs * lt);
+  let s2 = ss * ss;
+  let r =
+    s2 *
+    s2 *
+    (0.5999999999999946 +
+      s2 *
+        (0.4285714285785502 +
+          s2 * (0.33333332981837743 + s2 * (0.272728123808534 + s2 * (0.23066074577556175 + s2 * 0.20697501780033842)))));
+  r += ls * (hs + ss);
+  s2 = hs * hs;
+  ht = withZeroLowWord(3 + s2 + r);
+  lt = r - (ht - 3 - s2);
+  u = hs * ht;
+  v = ls * ht + lt * ss;
+  const hpl = withZeroLowWord(u + v);
+  const lpl = v - (hpl - u);
+  const hz = CP_HI * hpl;
+  const lz = CP_LO * hpl + lpl * CP + (k === 0 ? 0 : DP_LO);
+  const dp = k === 0 ? 0 : DP_HI;
+  const t1 = withZeroLowWord(hz + lz + dp + n);
+  const t2 = lz - (t1 - n - dp - hz);
+
+  // y·log2(x) = hp + lp
+  const y1 = withZeroLowWord(y);
+  const lp = (y - y1) * t1 + y * t2;
+  let hp = y1 * t1;
+  const z0 = lp + hp;
+  const jz = highWord(z0);
+  if ((jz & 0x7fffffff) >= 0x408ff000) return fdlibmPow(x, y); // |y·log2 x| ≥ 1023: near or past the range
+
+  // 2^(hp+lp) = 2^m · 2^(frac)
+  const iz = jz & 0x7fffffff;
+  let m = 0;
+  if (iz > 0x3fe00000) {
+    // |z| > 0.5: split off the nearest integer m
+    let nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
+    const kk = ((nn & 0x7fffffff) >> 20) - 1023;
+    const t = fromWords(nn & ~(0xfffff >> kk), 0);
+    nn = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
+    m = jz < 0 ? -nn : nn;
+    hp -= t;
+  }
+  const t = withZeroLowWord(lp + hp);
+  const uu = t * POW_LN2_HI;
+  const vv = (lp - (t - hp)) * POW_LN2 + t * POW_LN2_LO;
+  let z = uu + vv;
+  const w = vv - (z - uu);
+  const tt = z * z;
+  const tz =
+    z -
+    tt *
+      (0.16666666666666602 +
+        tt *
+          (-0.0027777777777015593 +
+            tt * (0.00006613756321437934 + tt * (-0.0000016533902205465252 + tt * 4.1381367970572385e-8))));
+  const rr = (z * tz) / (tz - 2) - (w + z * w);
+  z = 1 - (rr - z);
+  const hr = (highWord(z) + (m << 20)) | 0;
+  if (hr >> 20 <= 0) return fdlibmPow(x, y); // subnormal result: stdlib's ldexp rounds it
+  return withHighWord(z, hr);
+}
 
 /** x^y with ECMAScript's special values: NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN (C and stdlib differ there). */
 export function pow(x: number, y: number): number {
   if (y === 0) return 1;
   if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) return NaN;
+  // fdlibm's own exact shortcuts, taken before anything else for every x
+  if (y === 1) return x;
+  if (y === 2) return x * x;
+  if (y === 0.5) return Math.sqrt(x);
+  if (y === -1) return 1 / x;
+  if (y === 3) return x * x * x;
+  if (y === 4) {
+    const x2 = x * x;
+    return x2 * x2;
+  }
+  if (y === -0.5) return 1 / Math.sqrt(x);
+  const ahx = highWord(x);
+  const ahy = highWord(y) & 0x7fffffff;
+  if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && ahy <= 0x41e00000) return powPositive(x, y, ahx);
   return fdlibmPow(x, y);
 }

@@ -234,6 +234,8 @@ const NUTATION_ROWS: readonly (readonly number[])[] = [
 const NUTATION_WIDTH = 9;
 /** The series flat, for a loop without per-row array loads. */
 const NUTATION_TERMS = Float64Array.from(NUTATION_ROWS.flat());
+/** sin and cos of one nutation argument (det.sincos writes both here). */
+const SIN_COS = new Float64Array(2);
 
 /** The times a JatEarthRef needs (a JatTime qualifies). */
 export interface JatEpoch {
@@ -306,8 +308,9 @@ export class JatEarthRef {
     const c = NUTATION_TERMS;
     for (let i = 0; i < c.length; i += NUTATION_WIDTH) {
       const arg = (c[i]! * l + c[i + 1]! * lp + c[i + 2]! * f + c[i + 3]! * d + c[i + 4]! * om) * ARCSEC2RAD;
-      dpsi += (c[i + 5]! + c[i + 6]! * t) * det.sin(arg);
-      deps += (c[i + 7]! + c[i + 8]! * t) * det.cos(arg);
+      det.sincos(arg, SIN_COS);
+      dpsi += (c[i + 5]! + c[i + 6]! * t) * SIN_COS[0]!;
+      deps += (c[i + 7]! + c[i + 8]! * t) * SIN_COS[1]!;
     }
     this.dpsi = 1.0e-5 * dpsi * ARCSEC2RAD;
     this.deps = 1.0e-5 * deps * ARCSEC2RAD;

@@ -1,0 +1,171 @@
+/**
+ * worker/physics/det-math.ts's own sin, cos, sincos, exp, log and pow against stdlib's fdlibm
+ * ports, which they must reproduce bit for bit (every table depends on it, in both profiles):
+ * random inputs over the ranges the kernel uses, random bit patterns over all doubles, and the
+ * edge cases (±0, subnormals, ±∞, NaN, reduction boundaries, pow's special operands). Any NaN
+ * counts as equal to any NaN (no table shows a payload). ~4.5 M comparisons, ~2 s.
+ */
+import stdlibCos from '@stdlib/math-base-special-cos';
+import stdlibExp from '@stdlib/math-base-special-exp';
+import stdlibLog from '@stdlib/math-base-special-ln';
+import stdlibPow from '@stdlib/math-base-special-pow';
+import stdlibSin from '@stdlib/math-base-special-sin';
+import { describe, expect, it } from 'vitest';
+import * as det from '../worker/physics/det-math.js';
+
+/** xorshift128+ style generator: reproducible inputs, no Math.random. */
+function generator(seed: number): () => number {
+  let a = seed >>> 0 || 1;
+  let b = 0x9e3779b9;
+  return () => {
+    let t = a ^ (a << 11);
+    a = b;
+    b = (b ^ (b >>> 19) ^ (t ^ (t >>> 8))) >>> 0;
+    return b;
+  };
+}
+
+const F64 = new Float64Array(1);
+const U32 = new Uint32Array(F64.buffer);
+function fromBits(high: number, low: number): number {
+  U32[1] = high;
+  U32[0] = low;
+  return F64[0]!;
+}
+function hex(x: number): string {
+  F64[0] = x;
+  return `0x${U32[1]!.toString(16).padStart(8, '0')}${U32[0]!.toString(16).padStart(8, '0')}`;
+}
+function sameBits(a: number, b: number): boolean {
+  return Object.is(a, b) || (Number.isNaN(a) && Number.isNaN(b));
+}
+
+type Source = (next: () => number) => number;
+const uniform =
+  (lo: number, hi: number): Source =>
+  (next) =>
+    lo + ((next() * 2 ** 21 + (next() >>> 11)) / 2 ** 53) * (hi - lo);
+/** Any double at all, every exponent equally likely (subnormals, ∞ and NaN included). */
+const anyBits: Source = (next) => fromBits(next(), next());
+const positiveBits: Source = (next) => fromBits(next() & 0x7fffffff, next());
+/** Within a few ulps of k·π/2, where the argument reduction cancels most. */
+const nearHalfPi: Source = (next) => {
+  const base = Math.round(((next() % 2000) - 1000)) * (Math.PI / 2);
+  F64[0] = base;
+  U32[0] = (U32[0]! + (next() % 64) - 32) >>> 0;
+  return F64[0]!;
+};
+
+const EDGES = [
+  0, -0, Infinity, -Infinity, NaN, Number.MIN_VALUE, -Number.MIN_VALUE, 2.2250738585072014e-308,
+  2.225073858507201e-308, Number.MAX_VALUE, -Number.MAX_VALUE, 1, -1, 2 ** -26, 2 ** -27, 2 ** -28, 2 ** -1022,
+  ...[1, 2, 3, 4, 5, 6, 7, 8, 9].flatMap((k) => [(k * Math.PI) / 4, (-k * Math.PI) / 4]),
+  2 ** 19 * (Math.PI / 2), 2 ** 20 * Math.PI, 1e22, -1e300, 709.782712893384, 709.79, -745.1332191019411, -745.14,
+  -708, 709, 708.9999999999999, -707.9999999999999, 3.725290298461914e-9, -3.725290298461914e-9, 0.5, 1.5, 2, 10,
+  Math.SQRT2, Math.SQRT1_2, 1 + 2 ** -52, 1 - 2 ** -53,
+];
+
+function inputs(sources: readonly [Source, number][], seed: number): Float64Array {
+  const next = generator(seed);
+  const total = sources.reduce((n, [, count]) => n + count, EDGES.length);
+  const out = new Float64Array(total);
+  out.set(EDGES);
+  let i = EDGES.length;
+  for (const [source, count] of sources) for (let k = 0; k < count; k++) out[i++] = source(next);
+  return out;
+}
+
+function firstMismatch(xs: Float64Array, ours: (x: number) => number, theirs: (x: number) => number): string | undefined {
+  for (const x of xs) {
+    const a = ours(x);
+    const b = theirs(x);
+    if (!sameBits(a, b)) return `f(${x} = ${hex(x)}): ours ${hex(a)}, stdlib ${hex(b)}`;
+  }
+  return undefined;
+}
+
+const TRIG: [Source, number][] = [
+  [uniform(-Math.PI, Math.PI), 300_000],
+  [uniform(-100, 100), 300_000], // the nutation series' arguments, orbit angles
+  [uniform(-1e6, 1e6), 100_000], // up to and past the three-step reduction's limit
+  [nearHalfPi, 100_000],
+  [anyBits, 200_000],
+];
+
+/** The reference for pow: stdlib with det-math's ECMAScript special values. */
+function referencePow(x: number, y: number): number {
+  if (y === 0) return 1;
+  if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) return NaN;
+  return stdlibPow(x, y);
+}
+
+describe('det-math is stdlib bit for bit', () => {
+  it('sin, cos and sincos', () => {
+    const xs = inputs(TRIG, 1);
+    expect(firstMismatch(xs, det.sin, stdlibSin)).toBeUndefined();
+    expect(firstMismatch(xs, det.cos, stdlibCos)).toBeUndefined();
+    const pair = new Float64Array(2);
+    expect(firstMismatch(xs, (x) => (det.sincos(x, pair), pair[0]!), stdlibSin)).toBeUndefined();
+    expect(firstMismatch(xs, (x) => (det.sincos(x, pair), pair[1]!), stdlibCos)).toBeUndefined();
+  });
+
+  it('exp', () => {
+    const xs = inputs(
+      [
+        [uniform(-1, 1), 200_000],
+        [uniform(-760, 720), 300_000],
+        [uniform(-1e-8, 1e-8), 50_000],
+        [anyBits, 100_000],
+      ],
+      2,
+    );
+    expect(firstMismatch(xs, det.exp, stdlibExp)).toBeUndefined();
+  });
+
+  it('log', () => {
+    const xs = inputs(
+      [
+        [uniform(0, 10), 200_000],
+        [uniform(1 - 1e-5, 1 + 1e-5), 100_000],
+        [uniform(0, 1e7), 100_000],
+        [positiveBits, 200_000],
+        [anyBits, 50_000],
+      ],
+      3,
+    );
+    expect(firstMismatch(xs, det.log, stdlibLog)).toBeUndefined();
+  });
+
+  it('pow, over the exponents the kernel uses, random ones and the special operands', () => {
+    // constant exponents of the call sites (helium, heat transfer, bottle, tank, java-pow), and integers
+    const kernelY = [0.75, 2 / 3, 0.15, 0.2498126, 0.618, -0.3286, -7.6351, 0.4489, 0.345, 0.33333, -2, 5, 0.8, 0.4, 0.3];
+    const specialY = [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, 1.5, -3, 2 ** 31, 2 ** 31 + 1, 2 ** 64, 1e300, -1e300];
+    const ys = [...kernelY, ...specialY, ...[...Array(41).keys()].map((i) => i - 20), Infinity, -Infinity, NaN];
+    const xs = inputs(
+      [
+        [uniform(0, 2000), 30_000],
+        [uniform(0.9, 1.1), 10_000],
+        [positiveBits, 10_000],
+        [uniform(-50, 50), 5_000],
+      ],
+      4,
+    );
+    const next = generator(5);
+    const randomY = uniform(-40, 40);
+    let mismatch: string | undefined;
+    const check = (x: number, y: number): void => {
+      const a = det.pow(x, y);
+      const b = referencePow(x, y);
+      if (!mismatch && !sameBits(a, b)) mismatch = `pow(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(a)}, stdlib ${hex(b)}`;
+    };
+    for (const x of xs) {
+      for (const y of ys) check(x, y);
+      check(x, randomY(next));
+      check(x, anyBits(next));
+    }
+    for (let k = 0; k < 300_000; k++) check(positiveBits(next), uniform(-1100, 1100)(next)); // over- and underflow
+    for (let k = 0; k < 300_000; k++) check(anyBits(next), anyBits(next));
+    for (let k = 0; k < 200_000; k++) check(uniform(0, 1e6)(next), uniform(-5, 5)(next));
+    expect(mismatch).toBeUndefined();
+  });
+});
