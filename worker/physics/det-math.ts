@@ -53,6 +53,13 @@ function withZeroLowWord(x: number): number {
   return F64[0]!;
 }
 
+/**
+ * Arguments into the out-of-line bodies below and results back out. The exported functions are
+ * tiny so that V8 inlines them at every call site; a call it does not inline boxes each double
+ * argument and result into a fresh heap number, a typed array slot does not.
+ */
+const IO = new Float64Array(2);
+
 // ---- sin, cos ----------------------------------------------------------------------------
 
 const PIO4_HIGH = 0x3fe921fb; // |x| ≤ π/4 needs no reduction
@@ -67,15 +74,16 @@ const PIO2_2T = 2.02226624879595063154e-21;
 const PIO2_3 = 2.0222662487111664558e-21; // next 33 bits
 const PIO2_3T = 8.47842766036889956997e-32;
 
-/** x reduced to y0 + y1 in [−π/4, π/4] by reduceMedium/reduce (no allocation per call). */
+/** The remainder y0 + y1 in [−π/4, π/4] of the argument reduction. */
 const REDUCED = new Float64Array(2);
 
-/** Cody–Waite reduction by n·π/2 in three steps, as far as cancellation needs (fdlibm __ieee754_rem_pio2). */
-function reduceMedium(x: number, ix: number): number {
+/** Cody–Waite reduction of IO[0] by n·π/2 in three steps, as far as cancellation needs (fdlibm __ieee754_rem_pio2). */
+function reduceMedium(): number {
+  const x = IO[0]!;
   const n = Math.round(x * INVPIO2);
   let r = x - n * PIO2_1;
   let w = n * PIO2_1T;
-  const j = ix >> 20;
+  const j = (highWord(x) >> 20) & 0x7ff;
   let y0 = r - w;
   if (j - ((highWord(y0) >> 20) & 0x7ff) > 16) {
     let t = r;
@@ -96,10 +104,11 @@ function reduceMedium(x: number, ix: number): number {
   return n | 0;
 }
 
-/** One subtraction of k·π/2 (k = 1…4) for |x| < 9π/4, as fdlibm does before the general case. */
-function reduceBy(x: number, k: number, positive: boolean): number {
+/** One subtraction of k·π/2 (k = 1…4) from IO[0], |IO[0]| < 9π/4, as fdlibm does before the general case. */
+function reduceBy(k: number): number {
+  const x = IO[0]!;
   const tail = k * PIO2_1T;
-  if (positive) {
+  if (x > 0) {
     const z = x - k * PIO2_1;
     const y0 = z - tail;
     REDUCED[0] = y0;
@@ -113,24 +122,20 @@ function reduceBy(x: number, k: number, positive: boolean): number {
   return -k;
 }
 
-/** Quadrant of x with the remainder in REDUCED, for π/4 < |x| < 2^19·π/2 (ix = |high word|). */
-function reduce(x: number, hx: number, ix: number): number {
-  const positive = hx > 0;
+/** Quadrant of IO[0] with the remainder in REDUCED, for π/4 < |IO[0]| < 2^19·π/2. */
+function reduce(): number {
+  const ix = highWord(IO[0]!) & 0x7fffffff;
   if (ix <= 0x400f6a7a) {
     // |x| ≤ 5π/4
-    if ((ix & 0xfffff) === 0x921fb) return reduceMedium(x, ix); // near a multiple of π/2: cancellation
-    return reduceBy(x, ix <= 0x4002d97c ? 1 : 2, positive);
+    if ((ix & 0xfffff) === 0x921fb) return reduceMedium(); // near a multiple of π/2: cancellation
+    return reduceBy(ix <= 0x4002d97c ? 1 : 2);
   }
   if (ix <= 0x401c463b) {
     // |x| ≤ 9π/4
-    if (ix <= 0x4015fdbc) {
-      if (ix === 0x4012d97c) return reduceMedium(x, ix);
-      return reduceBy(x, 3, positive);
-    }
-    if (ix === 0x401921fb) return reduceMedium(x, ix);
-    return reduceBy(x, 4, positive);
+    if (ix <= 0x4015fdbc) return ix === 0x4012d97c ? reduceMedium() : reduceBy(3);
+    return ix === 0x401921fb ? reduceMedium() : reduceBy(4);
   }
-  return reduceMedium(x, ix);
+  return reduceMedium();
 }
 
 /** sin(x + y) on [−π/4, π/4], y the tail of x (fdlibm __kernel_sin). */
@@ -157,80 +162,67 @@ function kernelCos(x: number, y: number): number {
   return w + (1 - w - hz + (z * r - x * y));
 }
 
-export function sin(x: number): number {
-  const hx = highWord(x);
-  const ix = hx & 0x7fffffff;
-  if (ix <= PIO4_HIGH) return ix < 0x3e500000 ? x : kernelSin(x, 0);
-  if (ix >= MEDIUM_HIGH) return stdlibSin(x); // huge, ∞ or NaN
-  const n = reduce(x, hx, ix);
-  const y0 = REDUCED[0]!;
-  const y1 = REDUCED[1]!;
+/** IO[0], IO[1] = sin, cos of IO[0]. */
+function sinCosStored(): void {
+  const x = IO[0]!;
+  const ix = highWord(x) & 0x7fffffff;
+  let y0 = x;
+  let y1 = 0;
+  let n = 0;
+  if (ix > PIO4_HIGH) {
+    if (ix >= MEDIUM_HIGH) {
+      // huge, ∞ or NaN
+      IO[0] = stdlibSin(x);
+      IO[1] = stdlibCos(x);
+      return;
+    }
+    n = reduce();
+    y0 = REDUCED[0]!;
+    y1 = REDUCED[1]!;
+  } else if (ix < 0x3e500000) {
+    // |x| < 2^-26: sin x = x, and cos x = 1 below 2^-27
+    IO[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
+    return;
+  }
+  const s = kernelSin(y0, y1);
+  const c = kernelCos(y0, y1);
   switch (n & 3) {
     case 0:
-      return kernelSin(y0, y1);
+      IO[0] = s;
+      IO[1] = c;
+      return;
     case 1:
-      return kernelCos(y0, y1);
+      IO[0] = c;
+      IO[1] = -s;
+      return;
     case 2:
-      return -kernelSin(y0, y1);
+      IO[0] = -s;
+      IO[1] = -c;
+      return;
     default:
-      return -kernelCos(y0, y1);
+      IO[0] = -c;
+      IO[1] = s;
   }
+}
+
+export function sin(x: number): number {
+  IO[0] = x;
+  sinCosStored();
+  return IO[0]!;
 }
 
 export function cos(x: number): number {
-  const hx = highWord(x);
-  const ix = hx & 0x7fffffff;
-  if (ix <= PIO4_HIGH) return ix < 0x3e400000 ? 1 : kernelCos(x, 0);
-  if (ix >= MEDIUM_HIGH) return stdlibCos(x);
-  const n = reduce(x, hx, ix);
-  const y0 = REDUCED[0]!;
-  const y1 = REDUCED[1]!;
-  switch (n & 3) {
-    case 0:
-      return kernelCos(y0, y1);
-    case 1:
-      return -kernelSin(y0, y1);
-    case 2:
-      return -kernelCos(y0, y1);
-    default:
-      return kernelSin(y0, y1);
-  }
+  IO[0] = x;
+  sinCosStored();
+  return IO[1]!;
 }
 
-/** out[0] = sin(x), out[1] = cos(x), one argument reduction for both; bit for bit sin(x), cos(x). */
+/** out[0] = sin(x), out[1] = cos(x), one argument reduction for both. */
 export function sincos(x: number, out: Float64Array): void {
-  const hx = highWord(x);
-  const ix = hx & 0x7fffffff;
-  if (ix <= PIO4_HIGH) {
-    out[0] = ix < 0x3e500000 ? x : kernelSin(x, 0);
-    out[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
-    return;
-  }
-  if (ix >= MEDIUM_HIGH) {
-    out[0] = stdlibSin(x);
-    out[1] = stdlibCos(x);
-    return;
-  }
-  const n = reduce(x, hx, ix);
-  const s = kernelSin(REDUCED[0]!, REDUCED[1]!);
-  const c = kernelCos(REDUCED[0]!, REDUCED[1]!);
-  switch (n & 3) {
-    case 0:
-      out[0] = s;
-      out[1] = c;
-      return;
-    case 1:
-      out[0] = c;
-      out[1] = -s;
-      return;
-    case 2:
-      out[0] = -s;
-      out[1] = -c;
-      return;
-    default:
-      out[0] = -c;
-      out[1] = s;
-  }
+  IO[0] = x;
+  sinCosStored();
+  out[0] = IO[0]!;
+  out[1] = IO[1]!;
 }
 
 // ---- exp, log ----------------------------------------------------------------------------
@@ -239,10 +231,23 @@ const LN2_HI = 6.9314718036912381649e-1;
 const LN2_LO = 1.90821492927058770002e-10;
 const LOG2_E = 1.442695040888963387;
 
-/** e^x: x = k·ln2 + r, e^r by a rational fit, times 2^k (stdlib's exp; its edge cases go to it). */
 export function exp(x: number): number {
-  if (!(x > -708 && x < 709)) return stdlibExp(x); // NaN, ±∞, overflow, subnormal results
-  if (x > -3.725290298461914e-9 && x < 3.725290298461914e-9) return 1 + x; // |x| < 2^-28
+  IO[0] = x;
+  expStored();
+  return IO[0]!;
+}
+
+/** IO[0] = e^IO[0]: x = k·ln2 + r, e^r by a rational fit, times 2^k (stdlib's exp; its edge cases go to it). */
+function expStored(): void {
+  const x = IO[0]!;
+  if (!(x > -708 && x < 709)) {
+    IO[0] = stdlibExp(x); // NaN, ±∞, overflow, subnormal results
+    return;
+  }
+  if (x > -3.725290298461914e-9 && x < 3.725290298461914e-9) {
+    IO[0] = 1 + x; // |x| < 2^-28
+    return;
+  }
   const k = Math.trunc(x < 0 ? LOG2_E * x - 0.5 : LOG2_E * x + 0.5);
   const hi = x - k * LN2_HI;
   const lo = k * LN2_LO;
@@ -257,13 +262,23 @@ export function exp(x: number): number {
             t * (0.00006613756321437934 + t * (-0.0000016533902205465252 + t * 4.1381367970572385e-8))));
   const y = 1 - (lo - (r * c) / (2 - c) - hi);
   // y·2^k: |k| ≤ 1022 and y in (0.7, 1.5), so the result is normal and the exponent just shifts.
-  return withHighWord(y, highWord(y) + (k << 20));
+  IO[0] = withHighWord(y, highWord(y) + (k << 20));
 }
 
-/** Natural logarithm (fdlibm __ieee754_log, as stdlib's ln). */
 export function log(x: number): number {
+  IO[0] = x;
+  logStored();
+  return IO[0]!;
+}
+
+/** IO[0] = ln IO[0] (fdlibm __ieee754_log, as stdlib's ln). */
+function logStored(): void {
+  const x = IO[0]!;
   let hx = highWord(x);
-  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH) return stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
+  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH) {
+    IO[0] = stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
+    return;
+  }
   let k = (hx >> 20) - 1023;
   hx &= 0xfffff;
   const i = (hx + 0x95f64) & 0x100000; // normalise x into [√2/2, √2)
@@ -271,9 +286,10 @@ export function log(x: number): number {
   k += i >> 20;
   if ((0xfffff & (2 + hx)) < 3) {
     // |f| < 2^-20
-    if (f === 0) return k === 0 ? 0 : k * LN2_HI + k * LN2_LO;
     const r = f * f * (0.5 - 0.33333333333333333 * f);
-    return k === 0 ? f - r : k * LN2_HI - (r - k * LN2_LO - f);
+    if (f === 0) IO[0] = k === 0 ? 0 : k * LN2_HI + k * LN2_LO;
+    else IO[0] = k === 0 ? f - r : k * LN2_HI - (r - k * LN2_LO - f);
+    return;
   }
   const s = f / (2 + f);
   const z = s * s;
@@ -283,9 +299,10 @@ export function log(x: number): number {
   const r = t2 + t1;
   if (((hx - 0x6147a) | (0x6b851 - hx)) > 0) {
     const hfsq = 0.5 * f * f;
-    return k === 0 ? f - (hfsq - s * (hfsq + r)) : k * LN2_HI - (hfsq - (s * (hfsq + r) + k * LN2_LO) - f);
+    IO[0] = k === 0 ? f - (hfsq - s * (hfsq + r)) : k * LN2_HI - (hfsq - (s * (hfsq + r) + k * LN2_LO) - f);
+  } else {
+    IO[0] = k === 0 ? f - s * (f - r) : k * LN2_HI - (s * (f - r) - k * LN2_LO - f);
   }
-  return k === 0 ? f - s * (f - r) : k * LN2_HI - (s * (f - r) - k * LN2_LO - f);
 }
 
 // ---- pow ---------------------------------------------------------------------------------
@@ -304,7 +321,10 @@ const POW_LN2_LO = -1.90465429995776804525e-9;
  * in extra precision as t1 + t2, y·log2(x) as hp + lp, then 2^(hp+lp). Anything it cannot finish
  * exactly as stdlib does (overflow, underflow, a subnormal result) goes to stdlib.
  */
-function powPositive(x: number, y: number, ahx: number): number {
+function powPositive(): void {
+  const x = IO[0]!;
+  const y = IO[1]!;
+  const ahx = highWord(x);
   // log2(x) = n + log2(ax), ax in [1, 2) scaled to near 1 or 1.5
   let n = (ahx >> 20) - 1023;
   const j = ahx & 0xfffff;
@@ -353,7 +373,10 @@ function powPositive(x: number, y: number, ahx: number): number {
   let hp = y1 * t1;
   const z0 = lp + hp;
   const jz = highWord(z0);
-  if ((jz & 0x7fffffff) >= 0x408ff000) return fdlibmPow(x, y); // |y·log2 x| ≥ 1023: near or past the range
+  if ((jz & 0x7fffffff) >= 0x408ff000) {
+    IO[0] = fdlibmPow(x, y); // |y·log2 x| ≥ 1023: near or past the range
+    return;
+  }
 
   // 2^(hp+lp) = 2^m · 2^(frac)
   const iz = jz & 0x7fffffff;
@@ -383,27 +406,32 @@ function powPositive(x: number, y: number, ahx: number): number {
   const rr = (z * tz) / (tz - 2) - (w + z * w);
   z = 1 - (rr - z);
   const hr = (highWord(z) + (m << 20)) | 0;
-  if (hr >> 20 <= 0) return fdlibmPow(x, y); // subnormal result: stdlib's ldexp rounds it
-  return withHighWord(z, hr);
+  IO[0] = hr >> 20 <= 0 ? fdlibmPow(x, y) : withHighWord(z, hr); // a subnormal result: stdlib's ldexp rounds it
 }
 
 /** x^y with ECMAScript's special values: NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN (C and stdlib differ there). */
 export function pow(x: number, y: number): number {
-  if (y === 0) return 1;
-  if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) return NaN;
-  // fdlibm's own exact shortcuts, taken before anything else for every x
-  if (y === 1) return x;
-  if (y === 2) return x * x;
-  if (y === 0.5) return Math.sqrt(x);
-  if (y === -1) return 1 / x;
-  if (y === 3) return x * x * x;
-  if (y === 4) {
-    const x2 = x * x;
-    return x2 * x2;
-  }
-  if (y === -0.5) return 1 / Math.sqrt(x);
+  if (y === 2) return x * x; // fdlibm's own shortcut, the most common exponent here
+  IO[0] = x;
+  IO[1] = y;
+  powStored();
+  return IO[0]!;
+}
+
+function powStored(): void {
+  const x = IO[0]!;
+  const y = IO[1]!;
   const ahx = highWord(x);
-  const ahy = highWord(y) & 0x7fffffff;
-  if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && ahy <= 0x41e00000) return powPositive(x, y, ahx);
-  return fdlibmPow(x, y);
+  if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000 && !isPowShortcut(y)) {
+    powPositive();
+    return;
+  }
+  if (y === 0) IO[0] = 1;
+  else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
+  else IO[0] = fdlibmPow(x, y); // its exact shortcuts (y = ±1, ±0.5, 3, 4) and special operands
+}
+
+/** The exponents fdlibm answers with exact arithmetic before anything else. */
+function isPowShortcut(y: number): boolean {
+  return y === 0 || y === 1 || y === -1 || y === 0.5 || y === -0.5 || y === 3 || y === 4;
 }
