@@ -1,5 +1,5 @@
 /**
- * worker/physics/det-math.ts's own sin, cos, sincos, exp, log and pow against stdlib's fdlibm
+ * worker/physics/det-math.ts's own sin, cos, sincos, exp, log, log10 and pow against stdlib's fdlibm
  * ports, which they must reproduce bit for bit (every table depends on it, in both profiles):
  * random inputs over the ranges the kernel uses, random bit patterns over all doubles, and the
  * edge cases (±0, subnormals, ±∞, NaN, reduction boundaries, pow's special operands). Any NaN
@@ -8,6 +8,7 @@
 import stdlibCos from '@stdlib/math-base-special-cos';
 import stdlibExp from '@stdlib/math-base-special-exp';
 import stdlibLog from '@stdlib/math-base-special-ln';
+import stdlibLog10 from '@stdlib/math-base-special-log10';
 import stdlibPow from '@stdlib/math-base-special-pow';
 import stdlibSin from '@stdlib/math-base-special-sin';
 import { describe, expect, it } from 'vitest';
@@ -105,8 +106,9 @@ describe('det-math is stdlib bit for bit', () => {
     expect(firstMismatch(xs, det.sin, stdlibSin)).toBeUndefined();
     expect(firstMismatch(xs, det.cos, stdlibCos)).toBeUndefined();
     const pair = new Float64Array(2);
-    expect(firstMismatch(xs, (x) => (det.sincos(x, pair), pair[0]!), stdlibSin)).toBeUndefined();
-    expect(firstMismatch(xs, (x) => (det.sincos(x, pair), pair[1]!), stdlibCos)).toBeUndefined();
+    const sincos = (x: number): Float64Array => ((pair[0] = x), det.sincos(pair), pair);
+    expect(firstMismatch(xs, (x) => sincos(x)[0]!, stdlibSin)).toBeUndefined();
+    expect(firstMismatch(xs, (x) => sincos(x)[1]!, stdlibCos)).toBeUndefined();
   });
 
   it('exp', () => {
@@ -122,7 +124,7 @@ describe('det-math is stdlib bit for bit', () => {
     expect(firstMismatch(xs, det.exp, stdlibExp)).toBeUndefined();
   });
 
-  it('log', () => {
+  it('log and log10', () => {
     const xs = inputs(
       [
         [uniform(0, 10), 200_000],
@@ -134,6 +136,7 @@ describe('det-math is stdlib bit for bit', () => {
       3,
     );
     expect(firstMismatch(xs, det.log, stdlibLog)).toBeUndefined();
+    expect(firstMismatch(xs, det.log10, stdlibLog10)).toBeUndefined();
   });
 
   it('pow, over the exponents the kernel uses, random ones and the special operands', () => {

@@ -6,7 +6,7 @@
  * The results are those of stdlib's fdlibm ports (pure IEEE-754 arithmetic, no engine
  * intrinsics); Math.sqrt, abs, floor, round, trunc, min, max are exact by the standard and stay.
  *
- * sin, cos, sincos, exp, log and pow are our own code of the same fdlibm algorithms, written so
+ * sin, cos, sincos, exp, log, log10 and pow are our own code of the same fdlibm algorithms, written so
  * that V8 keeps every double unboxed in registers (stdlib's calls box doubles into heap numbers
  * across its non-inlined helpers: 48–160 B per call, most of a warm step's allocation). Their
  * rare paths (huge sin/cos arguments, subnormal or overflowing results, pow's special operands)
@@ -20,11 +20,11 @@ import stdlibCos from '@stdlib/math-base-special-cos';
 import stdlibExp from '@stdlib/math-base-special-exp';
 import expm1 from '@stdlib/math-base-special-expm1';
 import stdlibLog from '@stdlib/math-base-special-ln';
-import log10 from '@stdlib/math-base-special-log10';
+import stdlibLog10 from '@stdlib/math-base-special-log10';
 import fdlibmPow from '@stdlib/math-base-special-pow';
 import stdlibSin from '@stdlib/math-base-special-sin';
 
-export { acos, atan, atan2, expm1, log10 };
+export { acos, atan, atan2, expm1 };
 
 // One shared view of a double's words (little-endian, as on every engine we run on): index 1 is
 // the high word (sign, exponent, top of the significand), index 0 the low word.
@@ -162,9 +162,9 @@ function kernelCos(x: number, y: number): number {
   return w + (1 - w - hz + (z * r - x * y));
 }
 
-/** IO[0], IO[1] = sin, cos of IO[0]. */
-function sinCosStored(): void {
-  const x = IO[0]!;
+/** io[0], io[1] = sin, cos of io[0]. */
+function sinCosStored(io: Float64Array): void {
+  const x = io[0]!;
   const ix = highWord(x) & 0x7fffffff;
   let y0 = x;
   let y1 = 0;
@@ -172,57 +172,58 @@ function sinCosStored(): void {
   if (ix > PIO4_HIGH) {
     if (ix >= MEDIUM_HIGH) {
       // huge, ∞ or NaN
-      IO[0] = stdlibSin(x);
-      IO[1] = stdlibCos(x);
+      io[0] = stdlibSin(x);
+      io[1] = stdlibCos(x);
       return;
     }
+    IO[0] = x;
     n = reduce();
     y0 = REDUCED[0]!;
     y1 = REDUCED[1]!;
   } else if (ix < 0x3e500000) {
     // |x| < 2^-26: sin x = x, and cos x = 1 below 2^-27
-    IO[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
+    io[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
     return;
   }
   const s = kernelSin(y0, y1);
   const c = kernelCos(y0, y1);
   switch (n & 3) {
     case 0:
-      IO[0] = s;
-      IO[1] = c;
+      io[0] = s;
+      io[1] = c;
       return;
     case 1:
-      IO[0] = c;
-      IO[1] = -s;
+      io[0] = c;
+      io[1] = -s;
       return;
     case 2:
-      IO[0] = -s;
-      IO[1] = -c;
+      io[0] = -s;
+      io[1] = -c;
       return;
     default:
-      IO[0] = -c;
-      IO[1] = s;
+      io[0] = -c;
+      io[1] = s;
   }
 }
 
 export function sin(x: number): number {
   IO[0] = x;
-  sinCosStored();
+  sinCosStored(IO);
   return IO[0]!;
 }
 
 export function cos(x: number): number {
   IO[0] = x;
-  sinCosStored();
+  sinCosStored(IO);
   return IO[1]!;
 }
 
-/** out[0] = sin(x), out[1] = cos(x), one argument reduction for both. */
-export function sincos(x: number, out: Float64Array): void {
-  IO[0] = x;
-  sinCosStored();
-  out[0] = IO[0]!;
-  out[1] = IO[1]!;
+/**
+ * io[0], io[1] = sin, cos of io[0], with one argument reduction for both. The argument comes in
+ * the array too, so that no double crosses the call even where V8 does not inline it.
+ */
+export function sincos(io: Float64Array): void {
+  sinCosStored(io);
 }
 
 // ---- exp, log ----------------------------------------------------------------------------
@@ -292,17 +293,57 @@ function logStored(): void {
     return;
   }
   const s = f / (2 + f);
-  const z = s * s;
-  const w = z * z;
-  const t1 = w * (0.3999999999940942 + w * (0.22222198432149784 + w * 0.15313837699209373));
-  const t2 = z * (0.6666666666666735 + w * (0.2857142874366239 + w * (0.1818357216161805 + w * 0.14798198605116586)));
-  const r = t2 + t1;
+  const r = logSeries(s * s);
   if (((hx - 0x6147a) | (0x6b851 - hx)) > 0) {
     const hfsq = 0.5 * f * f;
     IO[0] = k === 0 ? f - (hfsq - s * (hfsq + r)) : k * LN2_HI - (hfsq - (s * (hfsq + r) + k * LN2_LO) - f);
   } else {
     IO[0] = k === 0 ? f - s * (f - r) : k * LN2_HI - (s * (f - r) - k * LN2_LO - f);
   }
+}
+
+/** The series of log((1 + s)/(1 − s)) − 2s − 2s³/3 … in z = s² (fdlibm's Lg1…Lg7), shared by log and log10. */
+function logSeries(z: number): number {
+  const w = z * z;
+  const t1 = w * (0.3999999999940942 + w * (0.22222198432149784 + w * 0.15313837699209373));
+  const t2 = z * (0.6666666666666735 + w * (0.2857142874366239 + w * (0.1818357216161805 + w * 0.14798198605116586)));
+  return t2 + t1;
+}
+
+export function log10(x: number): number {
+  IO[0] = x;
+  log10Stored();
+  return IO[0]!;
+}
+
+const IVLN10_HI = 4.34294481878168880939e-1; // 1/ln10, 33 bits
+const IVLN10_LO = 2.50829467116452752298e-11;
+const LOG10_2_HI = 3.01029995663611771306e-1; // log10(2), 33 bits
+const LOG10_2_LO = 3.69423907715893078616e-13;
+
+/** IO[0] = log10 IO[0] (FreeBSD's e_log10.c as stdlib ports it: log1p's kernel, in extra precision). */
+function log10Stored(): void {
+  const x = IO[0]!;
+  let hx = highWord(x);
+  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH || x === 1) {
+    IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞, and 1 (exactly 0)
+    return;
+  }
+  let k = (hx >> 20) - 1023;
+  hx &= 0xfffff;
+  const i = (hx + 0x95f64) & 0x100000; // normalise x into [√2/2, √2)
+  const f = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+  k += i >> 20;
+  const hfsq = 0.5 * f * f;
+  const s = f / (2 + f);
+  const r = s * (hfsq + logSeries(s * s));
+  const hi = withZeroLowWord(f - hfsq);
+  const lo = f - hi - hfsq + r;
+  const y2 = k * LOG10_2_HI;
+  const valHi = hi * IVLN10_HI;
+  const valLo = k * LOG10_2_LO + (lo + hi) * IVLN10_LO + lo * IVLN10_HI;
+  const w = y2 + valHi;
+  IO[0] = valLo + (y2 - w + valHi) + w;
 }
 
 // ---- pow ---------------------------------------------------------------------------------
@@ -411,7 +452,6 @@ function powPositive(): void {
 
 /** x^y with ECMAScript's special values: NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN (C and stdlib differ there). */
 export function pow(x: number, y: number): number {
-  if (y === 2) return x * x; // fdlibm's own shortcut, the most common exponent here
   IO[0] = x;
   IO[1] = y;
   powStored();
@@ -422,16 +462,16 @@ function powStored(): void {
   const x = IO[0]!;
   const y = IO[1]!;
   const ahx = highWord(x);
-  if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000 && !isPowShortcut(y)) {
-    powPositive();
-    return;
-  }
+  // fdlibm's own exact shortcuts come first, for every x
   if (y === 0) IO[0] = 1;
   else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
-  else IO[0] = fdlibmPow(x, y); // its exact shortcuts (y = ±1, ±0.5, 3, 4) and special operands
-}
-
-/** The exponents fdlibm answers with exact arithmetic before anything else. */
-function isPowShortcut(y: number): boolean {
-  return y === 0 || y === 1 || y === -1 || y === 0.5 || y === -0.5 || y === 3 || y === 4;
+  else if (y === 1) IO[0] = x;
+  else if (y === 2) IO[0] = x * x;
+  else if (y === -1) IO[0] = 1 / x;
+  else if (y === 0.5) IO[0] = Math.sqrt(x);
+  else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
+  else if (y === 3) IO[0] = x * x * x;
+  else if (y === 4) IO[0] = x * x * (x * x);
+  else if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000) powPositive();
+  else IO[0] = fdlibmPow(x, y); // x ≤ 0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
 }

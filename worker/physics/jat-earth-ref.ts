@@ -234,7 +234,7 @@ const NUTATION_ROWS: readonly (readonly number[])[] = [
 const NUTATION_WIDTH = 9;
 /** The series flat, for a loop without per-row array loads. */
 const NUTATION_TERMS = Float64Array.from(NUTATION_ROWS.flat());
-/** sin and cos of one nutation argument (det.sincos writes both here). */
+/** One nutation argument in, its sine and cosine out (det.sincos). */
 const SIN_COS = new Float64Array(2);
 
 /** The times a JatEarthRef needs (a JatTime qualifies). */
@@ -308,7 +308,8 @@ export class JatEarthRef {
     const c = NUTATION_TERMS;
     for (let i = 0; i < c.length; i += NUTATION_WIDTH) {
       const arg = (c[i]! * l + c[i + 1]! * lp + c[i + 2]! * f + c[i + 3]! * d + c[i + 4]! * om) * ARCSEC2RAD;
-      det.sincos(arg, SIN_COS);
+      SIN_COS[0] = arg;
+      det.sincos(SIN_COS);
       dpsi += (c[i + 5]! + c[i + 6]! * t) * SIN_COS[0]!;
       deps += (c[i + 7]! + c[i + 8]! * t) * SIN_COS[1]!;
     }
