@@ -19,15 +19,19 @@ export const OSK37_WGS84_E = 0.08181919;
  */
 export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] = [0, 0, 0], e = OSK37_WGS84_E): number[] {
   const a = WGS84_A;
-  const b = a * Math.sqrt(1.0 - det.pow(e, 2.0));
-  const ePrimeSq = (det.pow(a, 2.0) - det.pow(b, 2.0)) / det.pow(b, 2.0);
-  const p = Math.sqrt(det.pow(x, 2.0) + det.pow(y, 2.0));
+  // Java's Math.pow(v, 2.0) and (v, 3.0): fdlibm computes them as v·v and v·v·v, bit for bit (det-math.ts).
+  const eSq = e * e;
+  const b = a * Math.sqrt(1.0 - eSq);
+  const ePrimeSq = (a * a - b * b) / (b * b);
+  const p = Math.sqrt(x * x + y * y);
   const theta = det.atan((z * a) / (p * b));
+  const sinTheta = det.sin(theta);
+  const cosTheta = det.cos(theta);
   const lat = det.atan(
-    (z + ePrimeSq * b * det.pow(det.sin(theta), 3.0)) /
-      (p - det.pow(e, 2.0) * a * det.pow(det.cos(theta), 3.0)),
+    (z + ePrimeSq * b * (sinTheta * sinTheta * sinTheta)) / (p - eSq * a * (cosTheta * cosTheta * cosTheta)),
   );
-  const n = a / Math.sqrt(1.0 - det.pow(e, 2.0) * det.pow(det.sin(lat), 2.0));
+  const sinLat = det.sin(lat);
+  const n = a / Math.sqrt(1.0 - eSq * (sinLat * sinLat));
   out[0] = lat;
   out[1] = det.atan2(y, x);
   out[2] = p / det.cos(lat) - n;

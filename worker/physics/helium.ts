@@ -51,8 +51,9 @@ const LAMBDA_EXCESS_DIVISOR = GAMMA * det.pow(0.301, 5);
  * Shared with the bottle's pressure search.
  */
 export function compressibilityFactor(tK: number): number {
-  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * det.pow(tK, 2);
-  return f - 4.595341e-12 * det.pow(tK, 3);
+  // pow(T, 2) and pow(T, 3) are T·T and T·T·T in fdlibm, bit for bit (det-math.ts)
+  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * (tK * tK);
+  return f - 4.595341e-12 * (tK * tK * tK);
 }
 
 /** Fortran SIGN(1, x): +1 for x ≥ 0 (including 0), −1 otherwise. */
@@ -73,7 +74,8 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   const tred = tK / 5.19;
   let xi0 = 0.807 * det.pow(tred, 0.618) - 0.357 * det.exp(-0.449 * tred);
   xi0 = xi0 + 0.018;
-  const fq0 = FQ0_BASE * (1 + 0.00385 * det.pow(det.pow(tred - 12, 2), 0.2498126) * signOf(tred - 12));
+  // pow(v, 2), (v, −1), (v, 4) below are fdlibm's exact shortcuts v·v, 1/v, (v·v)·(v·v) (det-math.ts)
+  const fq0 = FQ0_BASE * (1 + 0.00385 * det.pow((tred - 12) * (tred - 12), 0.2498126) * signOf(tred - 12));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
@@ -84,8 +86,9 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   const e = 1.3088;
   const f = 0.9425 * det.exp(-0.1853 * det.pow(tred, 0.4489));
   const xi =
-    xi0 * (1 + (a * det.pow(pred, e)) / (b * det.pow(pred, f) + det.pow(1 + c * det.pow(pred, d), -1)));
-  const fq = 1 + (fq0 - 1) * (det.pow(xi / xi0, -1) - 0.007 * det.pow(det.log(xi / xi0), 4));
+    xi0 * (1 + (a * det.pow(pred, e)) / (b * det.pow(pred, f) + 1 / (1 + c * det.pow(pred, d))));
+  const lnXi = det.log(xi / xi0);
+  const fq = 1 + (fq0 - 1) * (1 / (xi / xi0) - 0.007 * (lnXi * lnXi * (lnXi * lnXi)));
   r.eta = (xi * fq) / XI;
 
   r.z = 1.0 + compressibilityFactor(tK) * pBar;

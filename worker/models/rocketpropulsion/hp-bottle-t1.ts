@@ -21,7 +21,8 @@ const INIT_MASSFLOW = 0.01;
 
 /** Specific enthalpy of helium [J/kg] at temperature T referred to 5 bar (manual eq. 11.1). */
 function enthalpy(t: number): number {
-  return -19846.5 + 5732.967 * t - 2.42982 * det.pow(t, 2) + 3.332099e-3 * det.pow(t, 3);
+  // pow(t, 2), pow(t, 3): fdlibm's exact t·t, t·t·t (det-math.ts)
+  return -19846.5 + 5732.967 * t - 2.42982 * (t * t) + 3.332099e-3 * (t * t * t);
 }
 
 export class HPBottleT1 extends defineModel({
@@ -103,7 +104,8 @@ export class HPBottleT1 extends defineModel({
     const tw = this.twall;
     const t = this.ttotal;
     const prandtl = (CP_HELIUM * he.eta) / he.lambda;
-    const grashof = Math.abs(G_LOAD * det.pow(this.diam, 3) * (tw - t)) / (det.pow(he.nue, 2) * ((tw + t) / 2));
+    const dia = this.diam;
+    const grashof = Math.abs(G_LOAD * (dia * dia * dia) * (tw - t)) / (he.nue * he.nue * ((tw + t) / 2));
     const nusselt = 0.098 * det.pow(grashof * prandtl, 0.345);
     const alpha = (nusselt * he.lambda) / this.diam;
     const qNew = alpha * this.surface * (tw - t);

@@ -8,7 +8,6 @@ import { CP_HELIUM, helium } from '../../physics/helium.js';
 import { gasWallAlpha, heatToGas } from '../../physics/gas-heat-transfer.js';
 import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
-import * as det from '../../physics/det-math.js';
 
 /** The reference's value of π for the housing heat flow (`quirks.truncatedPi`). */
 const PI_REG = 3.1415;
@@ -66,7 +65,8 @@ export class PRegT1 extends defineModel(
     }
     const pinBar = this.pin / 1e5;
     const jkc = jouleKelvinCoefficient(pinBar, this.tin, this.ctx.log);
-    const setBar = c[0]! + c[1]! * pinBar + c[2]! * det.pow(pinBar, 2) + c[3]! * det.pow(pinBar, 3);
+    // pow(p, 2), pow(p, 3): fdlibm's exact p·p, p·p·p (det-math.ts)
+    const setBar = c[0]! + c[1]! * pinBar + c[2]! * (pinBar * pinBar) + c[3]! * (pinBar * pinBar * pinBar);
     // Below its set point a regulator is wide open: it passes the inlet pressure, it cannot raise it.
     const poutBar = open ? Math.min(setBar, pinBar) : setBar;
     this.pout = poutBar * 1e5;

@@ -27,7 +27,10 @@ export function frictionFactor(re: number, k: number): number {
 /** The Re up to which frictionFactor is laminar: it depends on the roughness only. */
 function laminarBound(k: number): number {
   let reBound = 1000;
-  for (let i = 0; i < 6; i++) reBound = det.pow(16 * det.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71), 2);
+  for (let i = 0; i < 6; i++) {
+    const root = 16 * det.log10((2.51 * 0.125) / Math.sqrt(reBound) + k / 3.71);
+    reBound = root * root; // pow(v, 2) is fdlibm's exact v·v (det-math.ts), here and below
+  }
   return reBound;
 }
 
@@ -36,7 +39,10 @@ function frictionFactorAbove(re: number, k: number, reBound: number): number {
   if (re < 1) return 0;
   if (re <= reBound) return 64 / re;
   let la = 0.0515;
-  for (let i = 0; i < 6; i++) la = 0.25 / det.pow(det.log10(2.51 / re / Math.sqrt(la) + k / 3.71), 2);
+  for (let i = 0; i < 6; i++) {
+    const lg = det.log10(2.51 / re / Math.sqrt(la) + k / 3.71);
+    la = 0.25 / (lg * lg);
+  }
   return la;
 }
 
@@ -93,7 +99,7 @@ export class PipeT1 extends defineModel(
     if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
     const he = helium(this.pin, this.tin, this.gas);
-    const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * det.pow(d, 2));
+    const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * (d * d));
     const re = (v * d) / he.nue;
     if (this.surfaceRoughness >= MAX_ROUGHNESS) this.surfaceRoughness = MAX_ROUGHNESS;
     if (!Object.is(this.surfaceRoughness, this.boundRoughness)) {
@@ -101,7 +107,7 @@ export class PipeT1 extends defineModel(
       this.reBound = laminarBound(this.surfaceRoughness);
     }
     const zeta = (frictionFactorAbove(re, this.surfaceRoughness, this.reBound) * this.length) / d;
-    this.pout = this.pin - (he.rho / 2) * det.pow(v, 2) * zeta;
+    this.pout = this.pin - (he.rho / 2) * (v * v) * zeta;
 
     this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
     this.tstatin = this.tin;
