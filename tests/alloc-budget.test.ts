@@ -49,15 +49,16 @@ async function warmStepBytes(name: string, steps: number, profile: SimulationPro
 
 /**
  * Today's levels, with room for the run-to-run spread: they catch allocation coming back. Since
- * the kernel's libm moved from V8's Math.* to stdlib's fdlibm ports (worker/physics/det-math.ts:
- * 48–160 bytes a call, boxed doubles through calls V8 does not inline; the nutation series alone
- * makes 212 a step under osk-3.7), a step allocates 14 KB (engine-off, osk-3.7), 3 KB
- * (corrected) and 74–83 KB in the burn; before that change 1.1, 0.7 and 8.5 KB
- * (docs/performance.md).
+ * the kernel's libm moved from V8's Math.* to stdlib's fdlibm ports (worker/physics/det-math.ts),
+ * a step allocated 14 KB (engine-off, osk-3.7), 3 KB (corrected) and 74–83 KB in the burn: boxed
+ * doubles, 48–160 bytes a call, through stdlib's calls V8 does not inline. det-math's own sin, cos,
+ * exp, log, log10 and pow box nothing where V8 inlines their tiny wrappers; measured now 2.8–3.6 KB
+ * (engine-off, both profiles), 20–23 KB (burn, osk-3.7) and 31–40 KB (burn, corrected); before
+ * det-math 1.1, 0.7 and 8.5 KB (docs/performance.md).
  */
 const LIMIT_BYTES: Readonly<Record<string, Readonly<Record<string, number>>>> = {
-  'engine-off-2012': { 'osk-3.7': 16 * 1024, corrected: 5 * 1024 },
-  'engine-on-factor10': { 'osk-3.7': 96 * 1024, corrected: 96 * 1024 },
+  'engine-off-2012': { 'osk-3.7': 5 * 1024, corrected: 4.5 * 1024 },
+  'engine-on-factor10': { 'osk-3.7': 32 * 1024, corrected: 48 * 1024 },
 };
 
 const CASES = [
