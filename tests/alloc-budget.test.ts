@@ -53,12 +53,13 @@ async function warmStepBytes(name: string, steps: number, profile: SimulationPro
  * a step allocated 14 KB (engine-off, osk-3.7), 3 KB (corrected) and 74–83 KB in the burn: boxed
  * doubles, 48–160 bytes a call, through stdlib's calls V8 does not inline. det-math's own sin, cos,
  * exp, log, log10 and pow box nothing where V8 inlines their tiny wrappers; measured now 2.8–3.6 KB
- * (engine-off, both profiles), 20–23 KB (burn, osk-3.7) and 31–40 KB (burn, corrected); before
+ * (engine-off, both profiles), 20–23 KB (burn, osk-3.7) and 31–47 KB (burn, corrected, whose level
+ * differs from one process to the next); before
  * det-math 1.1, 0.7 and 8.5 KB (docs/performance.md).
  */
 const LIMIT_BYTES: Readonly<Record<string, Readonly<Record<string, number>>>> = {
   'engine-off-2012': { 'osk-3.7': 5 * 1024, corrected: 4.5 * 1024 },
-  'engine-on-factor10': { 'osk-3.7': 32 * 1024, corrected: 48 * 1024 },
+  'engine-on-factor10': { 'osk-3.7': 32 * 1024, corrected: 64 * 1024 },
 };
 
 const CASES = [
