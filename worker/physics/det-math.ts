@@ -266,6 +266,19 @@ function expStored(): void {
   IO[0] = withHighWord(y, highWord(y) + (k << 20));
 }
 
+/** k and the top 20 significand bits of x, as splitLog leaves them. */
+const SPLIT = new Int32Array(2);
+
+/** Normal x > 0 as 2^k·(1 + f), 1 + f in [√2/2, √2) (fdlibm's log reduction): returns f, k in SPLIT. */
+function splitLog(x: number): number {
+  const high = highWord(x);
+  const hx = high & 0xfffff;
+  const i = (hx + 0x95f64) & 0x100000;
+  SPLIT[0] = (high >> 20) - 1023 + (i >> 20);
+  SPLIT[1] = hx;
+  return withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+}
+
 export function log(x: number): number {
   IO[0] = x;
   logStored();
@@ -275,16 +288,14 @@ export function log(x: number): number {
 /** IO[0] = ln IO[0] (fdlibm __ieee754_log, as stdlib's ln). */
 function logStored(): void {
   const x = IO[0]!;
-  let hx = highWord(x);
-  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH) {
+  const high = highWord(x);
+  if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH) {
     IO[0] = stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
     return;
   }
-  let k = (hx >> 20) - 1023;
-  hx &= 0xfffff;
-  const i = (hx + 0x95f64) & 0x100000; // normalise x into [√2/2, √2)
-  const f = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
-  k += i >> 20;
+  const f = splitLog(x);
+  const k = SPLIT[0]!;
+  const hx = SPLIT[1]!;
   if ((0xfffff & (2 + hx)) < 3) {
     // |f| < 2^-20
     const r = f * f * (0.5 - 0.33333333333333333 * f);
@@ -324,16 +335,13 @@ const LOG10_2_LO = 3.69423907715893078616e-13;
 /** IO[0] = log10 IO[0] (FreeBSD's e_log10.c as stdlib ports it: log1p's kernel, in extra precision). */
 function log10Stored(): void {
   const x = IO[0]!;
-  let hx = highWord(x);
-  if (!(x > 0) || hx < 0x00100000 || hx >= EXP_MASK_HIGH || x === 1) {
+  const high = highWord(x);
+  if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH || x === 1) {
     IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞, and 1 (exactly 0)
     return;
   }
-  let k = (hx >> 20) - 1023;
-  hx &= 0xfffff;
-  const i = (hx + 0x95f64) & 0x100000; // normalise x into [√2/2, √2)
-  const f = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
-  k += i >> 20;
+  const f = splitLog(x);
+  const k = SPLIT[0]!;
   const hfsq = 0.5 * f * f;
   const s = f / (2 + f);
   const r = s * (hfsq + logSeries(s * s));
