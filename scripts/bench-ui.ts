@@ -129,7 +129,8 @@ try {
       await cdp.send('HeapProfiler.collectGarbage');
       const { metrics } = await cdp.send('Performance.getMetrics');
       const heap = (metrics.find((m) => m.name === 'JSHeapUsedSize')?.value ?? 0) / 2 ** 20;
-      console.log(`ui long run minute ${minute}: step ${await stepCount(page)}, page heap ${heap.toFixed(1)} MB, browser ${browserMemoryMb().toFixed(0)} MB (load average ${load()})`);
+      const state = await page.getByTestId('run-state-state').textContent();
+      console.log(`ui long run minute ${minute}: step ${await stepCount(page)} (${state}), page heap ${heap.toFixed(1)} MB, browser ${browserMemoryMb().toFixed(0)} MB (load average ${load()})`);
     }
   } else {
     await closePanels(page);
