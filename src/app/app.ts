@@ -166,12 +166,14 @@ export class App {
 
   private headerRow = -2;
   private headerStore: TelemetryStore | undefined;
+  private headerSource: Source | undefined;
 
   /** Mission time and step of the frame's sample (the status message's when no row is shown). */
   private drawHeader(s: FrameSample): void {
-    if (s.row === this.headerRow && s.store === this.headerStore) return;
+    if (s.row === this.headerRow && s.store === this.headerStore && this.active === this.headerSource) return;
     this.headerRow = s.row;
     this.headerStore = s.store;
+    this.headerSource = this.active;
     const live = s.store === this.active.store && s.row >= 0;
     const timeMs = live ? s.store.times[s.row]! * 1000 : this.active.status.timeMs;
     const steps = live ? s.store.steps[s.row]! : this.active.status.steps;
@@ -509,6 +511,8 @@ export class App {
     const left = this.showing;
     if (left !== store && left !== this.local.store && left !== this.remote?.store) this.closePlotsOf(left);
     this.showing = store;
+    // The next frame samples the newly shown data at once, whatever the sample interval.
+    this.nextSampleAt = 0;
     for (const [key, s] of this.plotStores) this.workspace.setHidden(key, s !== store);
     this.updateSource();
   }
