@@ -148,7 +148,9 @@ export class App {
   private frame(now: number): void {
     const late = now - this.lastFrameAt > LATE_FRAME_MS;
     this.lastFrameAt = now;
-    this.sampleEvery = late ? Math.min(SAMPLE_MS.max, this.sampleEvery * 1.25) : Math.max(SAMPLE_MS.min, this.sampleEvery * 0.97);
+    // If every new sample makes its frame late, the interval settles where 1.25 · 0.99^k = 1:
+    // one late frame in k + 1 ≈ 23 (4 %, so the 95th-percentile frame stays on time).
+    this.sampleEvery = late ? Math.min(SAMPLE_MS.max, this.sampleEvery * 1.25) : Math.max(SAMPLE_MS.min, this.sampleEvery * 0.99);
     const store = this.showing;
     const s = this.sample;
     const changed = store !== s.store || store.version !== s.storeVersion;
