@@ -148,7 +148,9 @@ export class App {
   private frame(now: number): void {
     const late = now - this.lastFrameAt > LATE_FRAME_MS;
     this.lastFrameAt = now;
-    this.sampleEvery = late ? Math.min(SAMPLE_MS.max, this.sampleEvery * 1.25) : Math.max(SAMPLE_MS.min, this.sampleEvery * 0.97);
+    // If every new sample makes its frame late, the interval settles where 1.25 · 0.99^k = 1:
+    // one late frame in k + 1 ≈ 23 (4 %, so the 95th-percentile frame stays on time).
+    this.sampleEvery = late ? Math.min(SAMPLE_MS.max, this.sampleEvery * 1.25) : Math.max(SAMPLE_MS.min, this.sampleEvery * 0.99);
     const store = this.showing;
     const s = this.sample;
     const changed = store !== s.store || store.version !== s.storeVersion;
@@ -166,12 +168,14 @@ export class App {
 
   private headerRow = -2;
   private headerStore: TelemetryStore | undefined;
+  private headerSource: Source | undefined;
 
   /** Mission time and step of the frame's sample (the status message's when no row is shown). */
   private drawHeader(s: FrameSample): void {
-    if (s.row === this.headerRow && s.store === this.headerStore) return;
+    if (s.row === this.headerRow && s.store === this.headerStore && this.active === this.headerSource) return;
     this.headerRow = s.row;
     this.headerStore = s.store;
+    this.headerSource = this.active;
     const live = s.store === this.active.store && s.row >= 0;
     const timeMs = live ? s.store.times[s.row]! * 1000 : this.active.status.timeMs;
     const steps = live ? s.store.steps[s.row]! : this.active.status.steps;
@@ -509,6 +513,8 @@ export class App {
     const left = this.showing;
     if (left !== store && left !== this.local.store && left !== this.remote?.store) this.closePlotsOf(left);
     this.showing = store;
+    // The next frame samples the newly shown data at once, whatever the sample interval.
+    this.nextSampleAt = 0;
     for (const [key, s] of this.plotStores) this.workspace.setHidden(key, s !== store);
     this.updateSource();
   }
