@@ -149,6 +149,13 @@ export class SweepPanel {
     if (ex) this.specText.value = await ex.load();
   }
 
+  /** A spec that cannot run: its errors shown, nothing started. */
+  private refuse(message: string): void {
+    this.showError(message);
+    this.status.dataset['state'] = 'error';
+    this.status.textContent = 'Not run: the spec has errors.';
+  }
+
   private showError(message: string | null): void {
     this.error.hidden = message === null;
     this.error.textContent = message ?? '';
@@ -157,16 +164,19 @@ export class SweepPanel {
   private async start(): Promise<void> {
     this.stop('replaced');
     this.showError(null);
+    // The state changes at the click, before the input loads: no one reads the last run's 'done'.
+    this.status.dataset['state'] = 'running';
+    this.status.textContent = 'Starting…';
     let spec: SweepSpec;
     try {
       spec = parseSweepSpec(this.specText.value, 'spec');
     } catch (e) {
-      this.showError((e as Error).message);
+      this.refuse((e as Error).message);
       return;
     }
     const example = examples.find((e) => e.name === spec.input.slice(spec.input.lastIndexOf('/') + 1));
     if (!example) {
-      this.showError(`spec:${spec.places.input!.line}: input: "${spec.input}" is not a bundled example (${examples.map((e) => e.name).join(', ')})`);
+      this.refuse(`spec:${spec.places.input!.line}: input: "${spec.input}" is not a bundled example (${examples.map((e) => e.name).join(', ')})`);
       return;
     }
     const xml = await example.load();
@@ -194,8 +204,6 @@ export class SweepPanel {
     this.runButton.disabled = true;
     this.stopButton.disabled = false;
     this.downloadButton.disabled = true;
-    this.status.dataset['state'] = 'running';
-    this.status.textContent = 'Starting…';
     const init: ToSweepWorker = { type: 'init', spec, xml, file: example.name, series: columns };
     for (let i = 0; i < n; i++) {
       const w = new Worker(new URL('./sweep-worker.ts', import.meta.url), { type: 'module' });

@@ -144,6 +144,7 @@ describe('Sweep panel', () => {
     await byId('sweep-spec').fill(SPEC('Rocket-Stage-Simulation.xml').replace('12_PReg.pcoeff[0]', '12_PReg.pcoef[0]'));
     await byId('sweep-run').click();
     await expect.poll(() => byId('sweep-error').textContent(), { timeout: 20_000 }).toContain('spec:12: parameters[1].name: 12_PReg has no variable "pcoef"');
+    expect(await byId('sweep-status').getAttribute('data-state')).toBe('error');
     expect(await byId('sweep-run').isEnabled()).toBe(true);
   });
 });
