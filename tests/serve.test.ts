@@ -193,11 +193,12 @@ describe('startServer', () => {
   });
 
   it('drops a client that stops reading, and keeps serving the others', async () => {
-    // 4 KiB frames every millisecond: 4 MB/s fills a socket that nobody reads within seconds,
-    // yet a reading client keeps up even on a loaded machine (at 16 MB/s it was dropped too).
+    // 4 KiB frames every millisecond: 4 MB/s fills a socket that nobody reads within seconds.
+    // The 4 MiB budget is a second of frames: a reading client that the loaded machine stalls
+    // for a few hundred milliseconds (realtime pacing then catches up in a burst) stays.
     const sim = new FakeSim({ width: 500 });
     sim.time.interval = 1;
-    const { url } = await start({ maxBufferedBytes: 1024 * 1024, sim, pacing: 'realtime' });
+    const { url } = await start({ maxBufferedBytes: 4 * 1024 * 1024, sim, pacing: 'realtime' });
     const good = new SimClient(url);
     await good.opened;
     // A raw WebSocket handshake, then never read again.
