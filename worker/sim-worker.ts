@@ -26,7 +26,7 @@ class Session {
   readonly runner: SimRunner;
   readonly engine: SessionCommands;
   readonly files: PageFiles;
-  private readonly table = TableStore.create();
+  private readonly table: TableStore;
   private stopAt: number | undefined;
   private batch = new Batch();
   private timer: ReturnType<typeof setTimeout> | undefined;
@@ -38,6 +38,11 @@ class Session {
     private readonly post: (msg: SimToUi) => void,
   ) {
     this.runner = new SimRunner(sim);
+    this.table = TableStore.create((text, stop) => {
+      // Called from inside a step: the run ends once that step's call stack has unwound.
+      if (stop) setTimeout(() => this.endRun(text), 0);
+      else this.post({ type: 'log', level: 'warn', text, source: 'table' });
+    });
     this.files = new PageFiles((file, text) => post({ type: 'state', file, text }));
     this.engine = new SessionCommands(sim, this.runner, this.files);
     this.engine.onScript((script) => {
@@ -110,6 +115,12 @@ class Session {
     this.table.dispose();
   }
 
+  /** Ends the run because its table cannot be kept; says why and where. */
+  private endRun(reason: string): void {
+    this.runner.shutdown();
+    this.post({ type: 'log', level: 'error', text: `${reason} The run was ended at step ${this.runner.status.steps}; Download table gives every row so far.`, source: 'table' });
+  }
+
   /** The running script's lines, for the Script panel. */
   postScript(): void {
     clearTimeout(this.scriptTimer);
@@ -138,20 +149,23 @@ class Session {
   }
 }
 
+/** Told when the table cannot go where it should: `stop` when the run must end to lose no row. */
+export type TableTrouble = (message: string, stop: boolean) => void;
+
 /**
  * The result table as written so far. Long runs write gigabytes: in a browser the text goes to
  * a file of the origin-private file system in 1 MB chunks (a synchronous access handle, which
  * dedicated workers have); without one (Node, old browsers) it is kept in Blobs, which the
  * browser may keep outside the JS heap.
  */
-abstract class TableStore {
+export abstract class TableStore {
   private pending: string[] = [];
   private pendingLength = 0;
 
-  static create(): TableStore {
+  static create(trouble: TableTrouble): TableStore {
     const storage = (globalThis as { navigator?: { storage?: { getDirectory?: () => Promise<FileSystemDirectoryHandle> } } }).navigator?.storage;
     return typeof storage?.getDirectory === 'function' && typeof FileSystemFileHandle !== 'undefined' && 'createSyncAccessHandle' in FileSystemFileHandle.prototype
-      ? new OpfsTable(storage.getDirectory())
+      ? new OpfsTable(storage.getDirectory(), trouble)
       : new BlobTable();
   }
 
@@ -195,16 +209,21 @@ class BlobTable extends TableStore {
 /** Reads the file back in slices of this many bytes. */
 const READ_SLICE = 8 << 20;
 
-class OpfsTable extends TableStore {
+export class OpfsTable extends TableStore {
   private handle: FileSystemSyncAccessHandle | undefined;
   /** Text written before the handle opened (the first steps of a run). */
   private early: string[] = [];
+  /** Text the file could not take (no file, or the store is full): kept in memory after the file's bytes. */
+  private memory: BlobParts | undefined;
   private size = 0;
   private readonly encoder = new TextEncoder();
   private readonly ready: Promise<void>;
   private disposed = false;
 
-  constructor(dir: Promise<FileSystemDirectoryHandle>) {
+  constructor(
+    dir: Promise<FileSystemDirectoryHandle>,
+    private readonly trouble: TableTrouble,
+  ) {
     super();
     const name = `table-${Date.now().toString(36)}-${Math.random().toString(36).slice(2)}.txt`;
     this.ready = (async () => {
@@ -225,32 +244,50 @@ class OpfsTable extends TableStore {
         handle.close();
         await root.removeEntry(name).catch(() => {});
       };
-    })().catch(() => {
-      // No file (quota, private mode): keep the text in memory instead.
-      this.fallback = new BlobParts(this.early);
+    })().catch((e: unknown) => {
+      this.memory = new BlobParts(this.early);
       this.early = [];
+      this.trouble(`The result table is kept in memory: the browser's file storage is not available (${(e as Error).message}).`, false);
     });
   }
 
   private cleanup: () => Promise<void> = async () => {};
-  private fallback: BlobParts | undefined;
 
   protected write(text: string): void {
-    if (this.fallback) return this.fallback.add(text);
+    if (this.memory) return this.memory.add(text);
     if (!this.handle) {
       this.early.push(text);
       return;
     }
     const bytes = this.encoder.encode(text);
-    this.size += this.handle.write(bytes, { at: this.size });
+    let written: number;
+    let reason = 'the store is full';
+    try {
+      written = this.handle.write(bytes, { at: this.size });
+    } catch (e) {
+      written = -1;
+      reason = (e as Error).message;
+    }
+    if (written === bytes.length) {
+      this.size += written;
+      return;
+    }
+    // Chromium reports a full store as a count of 2^32 - 8 (its "no space" code), not by
+    // throwing: the file keeps only whole chunks, and this one waits in memory.
+    try {
+      this.handle.truncate(this.size);
+    } catch {
+      // The size we count is what is read back.
+    }
+    this.memory = new BlobParts([text]);
+    this.trouble(`The result table could not be written beyond ${(this.size / 2 ** 20).toFixed(0)} MB (${reason}).`, true);
   }
 
   protected async read(): Promise<Blob> {
     await this.ready;
     this.seal();
-    if (this.fallback) return this.fallback.blob();
     const handle = this.handle;
-    if (!handle) return new Blob(this.early, { type: 'text/plain' });
+    if (!handle) return this.memory?.blob() ?? new Blob(this.early, { type: 'text/plain' });
     handle.flush();
     const parts: BlobPart[] = [];
     for (let at = 0; at < this.size; at += READ_SLICE) {
@@ -258,7 +295,7 @@ class OpfsTable extends TableStore {
       handle.read(buf, { at });
       parts.push(buf);
     }
-    return new Blob(parts, { type: 'text/plain' });
+    return this.memory ? this.memory.blob(parts) : new Blob(parts, { type: 'text/plain' });
   }
 
   override dispose(): void {
@@ -275,8 +312,9 @@ class BlobParts {
   add(text: string): void {
     this.parts.push(new Blob([text]));
   }
-  blob(): Blob {
-    return new Blob(this.parts, { type: 'text/plain' });
+  /** The text kept, after `before` (the file's bytes). */
+  blob(before: BlobPart[] = []): Blob {
+    return new Blob([...before, ...this.parts], { type: 'text/plain' });
   }
 }
 
