@@ -495,7 +495,10 @@ export function serveSimulator(post: (msg: SimToUi) => void): (msg: UiToSim) => 
         return session.stepOnce();
       case 'get-table': {
         const s = session;
-        void s.tableBlob().then((blob) => post({ type: 'table', file: s.sim.file, blob }));
+        s.tableBlob().then(
+          (blob) => post({ type: 'table', file: s.sim.file, blob }),
+          (e: unknown) => post({ type: 'log', level: 'error', text: `The result table could not be read back: ${(e as Error).message}`, source: 'table' }),
+        );
         return;
       }
       case 'save-state':
