@@ -9,6 +9,11 @@
  *
  * `--long MINUTES` (npm run bench:long) instead runs at full speed for that long and prints the
  * page's JS heap and the browser's total memory each minute; they must stay flat within 10 %.
+ *
+ * `--trace` records a Chromium trace of the full layout's window and prints, for every task over
+ * 50 ms on the page's main thread, where its time went (script, GC, layout and paint, commit to
+ * the compositor, and the rest: time the thread was not running our work), and the functions
+ * most often on the CPU during those tasks.
  */
 import { spawn, type ChildProcess } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -22,6 +27,7 @@ const WINDOW_MS = 10_000;
 const args = process.argv.slice(2);
 const longAt = args.indexOf('--long');
 const longMinutes = longAt >= 0 ? Number(args[longAt + 1] ?? 30) : 0;
+const tracing = args.includes('--trace');
 
 const load = () => loadavg().map((l) => l.toFixed(2)).join(' ');
 const quantile = (xs: number[], q: number) => [...xs].sort((a, b) => a - b)[Math.min(xs.length - 1, Math.floor(q * xs.length))] ?? NaN;
@@ -67,6 +73,70 @@ async function measure(page: Page, label: string): Promise<void> {
       `${dts.filter((d) => d > 50).length} frames > 50 ms; reply median ${quantile(latencies, 0.5).toFixed(1)} ms, p95 ${quantile(latencies, 0.95).toFixed(1)} ms, ` +
       `max ${Math.max(...latencies).toFixed(1)} ms; worker ${rate.toFixed(0)} steps/s (load average ${load()})`,
   );
+}
+
+interface TraceEvent {
+  name: string;
+  ph: string;
+  pid: number;
+  tid: number;
+  ts: number;
+  dur?: number;
+  id?: string;
+  args?: { name?: string; data?: { startTime?: number; timeDeltas?: number[]; cpuProfile?: { nodes?: ProfileNode[]; samples?: number[] } } };
+}
+interface ProfileNode {
+  id: number;
+  parent?: number;
+  callFrame: { functionName: string; url?: string; lineNumber?: number };
+}
+
+/** Records the page's main thread for `ms` and prints what its tasks over 50 ms spent their time on. */
+async function traceLongTasks(page: Page, ms: number): Promise<void> {
+  const cdp = await page.context().newCDPSession(page);
+  const events: TraceEvent[] = [];
+  cdp.on('Tracing.dataCollected', (e) => events.push(...(e.value as unknown as TraceEvent[])));
+  await cdp.send('Tracing.start', { categories: 'devtools.timeline,disabled-by-default-devtools.timeline,v8.gc,disabled-by-default-v8.cpu_profiler', transferMode: 'ReportEvents' });
+  await page.waitForTimeout(ms);
+  const complete = new Promise((r) => cdp.once('Tracing.tracingComplete', r));
+  await cdp.send('Tracing.end');
+  await complete;
+  const main = new Set(events.filter((e) => e.ph === 'M' && e.name === 'thread_name' && e.args?.name === 'CrRendererMain').map((e) => `${e.pid}:${e.tid}`));
+  const onMain = events.filter((e) => e.ph === 'X' && main.has(`${e.pid}:${e.tid}`));
+  const long = onMain.filter((e) => e.name === 'RunTask' && e.dur! > 50_000);
+  // Outermost events of a kind only: nested ones are counted in their parent.
+  const kinds: [string, RegExp][] = [['script', /^(FunctionCall|EvaluateScript|TimerFire)$/], ['gc', /^(MajorGC|MinorGC)$/], ['layout+paint', /^(Layout|UpdateLayoutTree|PrePaint|Paint|Layerize)$/], ['commit', /^Commit$/]];
+  for (const task of long.sort((a, b) => b.dur! - a.dur!).slice(0, 10)) {
+    const end = task.ts + task.dur!;
+    const inside = onMain.filter((e) => e !== task && e.ts >= task.ts && e.ts + e.dur! <= end);
+    const parts = kinds.map(([kind, re]) => {
+      const own = inside.filter((e) => re.test(e.name));
+      const outer = own.filter((e) => !own.some((o) => o !== e && o.ts <= e.ts && o.ts + o.dur! >= e.ts + e.dur!));
+      return [kind, outer.reduce((sum, e) => sum + e.dur!, 0) / 1000] as const;
+    });
+    const rest = task.dur! / 1000 - parts.reduce((sum, [, v]) => sum + v, 0);
+    console.log(`ui long task ${(task.dur! / 1000).toFixed(0)} ms: ${parts.map(([k, v]) => `${k} ${v.toFixed(0)}`).join(', ')}, other ${rest.toFixed(0)} ms`);
+  }
+  // CPU samples inside the long tasks, by the function on top of the stack.
+  const profile = events.find((e) => e.name === 'Profile' && main.has(`${e.pid}:${e.tid}`));
+  const nodes = new Map<number, ProfileNode>();
+  const self = new Map<string, number>();
+  let t = profile?.args?.data?.startTime ?? 0;
+  let inLong = 0;
+  for (const chunk of events.filter((e) => e.name === 'ProfileChunk' && e.id === profile?.id)) {
+    const data = chunk.args!.data!;
+    for (const n of data.cpuProfile?.nodes ?? []) nodes.set(n.id, n);
+    (data.cpuProfile?.samples ?? []).forEach((id, i) => {
+      t += data.timeDeltas?.[i] ?? 0;
+      if (!long.some((k) => t >= k.ts && t <= k.ts + k.dur!)) return;
+      inLong++;
+      const f = nodes.get(id)?.callFrame;
+      const name = f ? `${f.functionName || '(anonymous)'}${f.url ? ` ${f.url.split('/').pop()}:${f.lineNumber}` : ''}` : '?';
+      self.set(name, (self.get(name) ?? 0) + 1);
+    });
+  }
+  const top = [...self].sort((a, b) => b[1] - a[1]).slice(0, 12);
+  console.log(`ui ${long.length} tasks > 50 ms in ${ms / 1000} s; CPU samples in them: ${top.map(([k, v]) => `${k} ${((v / Math.max(1, inLong)) * 100).toFixed(0)} %`).join(', ')} (load average ${load()})`);
 }
 
 async function closePanels(page: Page): Promise<void> {
@@ -120,7 +190,11 @@ try {
   await page.getByTestId('speed').selectOption('fast');
   await page.getByTestId('tool-run').click();
 
-  if (longMinutes > 0) {
+  if (tracing) {
+    await openPanels(page);
+    await page.waitForTimeout(2000);
+    await traceLongTasks(page, 20_000);
+  } else if (longMinutes > 0) {
     await openPanels(page);
     const cdp = await page.context().newCDPSession(page);
     await cdp.send('Performance.enable');
