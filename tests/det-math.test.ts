@@ -1,5 +1,5 @@
 /**
- * worker/physics/det-math.ts's own sin, cos, sincos, exp, log, log10 and pow against stdlib's fdlibm
+ * worker/physics/det-math.ts's own sin, cos, sincos, exp, expm1, log, log10 and pow against stdlib's fdlibm
  * ports, which they must reproduce bit for bit (every table depends on it, in both profiles):
  * random inputs over the ranges the kernel uses, random bit patterns over all doubles, and the
  * edge cases (±0, subnormals, ±∞, NaN, reduction boundaries, pow's special operands). Any NaN
@@ -7,6 +7,7 @@
  */
 import stdlibCos from '@stdlib/math-base-special-cos';
 import stdlibExp from '@stdlib/math-base-special-exp';
+import stdlibExpm1 from '@stdlib/math-base-special-expm1';
 import stdlibLog from '@stdlib/math-base-special-ln';
 import stdlibLog10 from '@stdlib/math-base-special-log10';
 import stdlibPow from '@stdlib/math-base-special-pow';
@@ -122,6 +123,28 @@ describe('det-math is stdlib bit for bit', () => {
       2,
     );
     expect(firstMismatch(xs, det.exp, stdlibExp)).toBeUndefined();
+  });
+
+  it('expm1', () => {
+    // within a few ulps of ±ln2/2, ±1.5·ln2, ±56·ln2 and 2^-54, where the reduction changes
+    const bounds = [0.34657359027997264, 1.039720770839918, 38.816242111356935, 2 ** -54];
+    const nearExpm1Bounds: Source = (next) => {
+      F64[0] = bounds[next() % bounds.length]! * (next() & 1 ? -1 : 1);
+      U32[0] = (U32[0]! + (next() % 64) - 32) >>> 0;
+      return F64[0]!;
+    };
+    const xs = inputs(
+      [
+        [uniform(-0.35, 0.35), 150_000],
+        [uniform(-1.1, 1.1), 150_000], // k = ±1
+        [uniform(-40, 40), 150_000], // every k up to ±56
+        [uniform(-1e-15, 1e-15), 30_000],
+        [nearExpm1Bounds, 20_000],
+        [anyBits, 100_000],
+      ],
+      7,
+    );
+    expect(firstMismatch(xs, det.expm1, stdlibExpm1)).toBeUndefined();
   });
 
   it('log and log10', () => {

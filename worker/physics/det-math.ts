@@ -18,13 +18,13 @@ import atan from '@stdlib/math-base-special-atan';
 import atan2 from '@stdlib/math-base-special-atan2';
 import stdlibCos from '@stdlib/math-base-special-cos';
 import stdlibExp from '@stdlib/math-base-special-exp';
-import expm1 from '@stdlib/math-base-special-expm1';
+import stdlibExpm1 from '@stdlib/math-base-special-expm1';
 import stdlibLog from '@stdlib/math-base-special-ln';
 import stdlibLog10 from '@stdlib/math-base-special-log10';
 import fdlibmPow from '@stdlib/math-base-special-pow';
 import stdlibSin from '@stdlib/math-base-special-sin';
 
-export { acos, atan, atan2, expm1 };
+export { acos, atan, atan2 };
 
 // One shared view of a double's words (little-endian, as on every engine we run on): index 1 is
 // the high word (sign, exponent, top of the significand), index 0 the low word.
@@ -56,9 +56,11 @@ function withZeroLowWord(x: number): number {
 /**
  * Arguments into the out-of-line bodies below and results back out. The exported functions are
  * tiny so that V8 inlines them at every call site; a call it does not inline boxes each double
- * argument and result into a fresh heap number, a typed array slot does not.
+ * argument and result into a fresh heap number, a typed array slot does not. Callers too large
+ * for V8 to inline the wrappers into (helium's properties) use IO and the `…Stored` bodies
+ * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0].
  */
-const IO = new Float64Array(2);
+export const IO = new Float64Array(2);
 
 // ---- sin, cos ----------------------------------------------------------------------------
 
@@ -239,7 +241,7 @@ export function exp(x: number): number {
 }
 
 /** IO[0] = e^IO[0]: x = k·ln2 + r, e^r by a rational fit, times 2^k (stdlib's exp; its edge cases go to it). */
-function expStored(): void {
+export function expStored(): void {
   const x = IO[0]!;
   if (!(x > -708 && x < 709)) {
     IO[0] = stdlibExp(x); // NaN, ±∞, overflow, subnormal results
@@ -266,17 +268,92 @@ function expStored(): void {
   IO[0] = withHighWord(y, highWord(y) + (k << 20));
 }
 
+const HALF_LN2 = 3.46573590279972654709e-1;
+const LN2_HALFX3 = 1.03972077083991796413; // 1.5·ln2
+const LN2_X56 = 3.88162421113569373274e1; // 56·ln2
+
+export function expm1(x: number): number {
+  IO[0] = x;
+  expm1Stored();
+  return IO[0]!;
+}
+
+/**
+ * IO[0] = e^IO[0] − 1 (fdlibm s_expm1.c, as stdlib's expm1): x = k·ln2 + r with the rounding error
+ * of r in c, e^r − 1 by a rational fit, scaled by 2^k; −1 at x ≤ −56·ln2, ±0 and NaN as given; x ≥ 56·ln2 goes to stdlib.
+ */
+export function expm1Stored(): void {
+  const x0 = IO[0]!;
+  const ax = Math.abs(x0);
+  if (x0 <= -LN2_X56) {
+    IO[0] = -1; // e^x below half an ulp of 1, −∞ included (a gas flow that meets a long wall)
+    return;
+  }
+  if (x0 === 0 || Number.isNaN(x0)) return; // ±0 and NaN as they came
+  if (!(ax < LN2_X56)) {
+    IO[0] = stdlibExpm1(x0); // 56·ln2 ≤ x: near or past overflow
+    return;
+  }
+  let x = x0;
+  let k = 0;
+  let c = 0;
+  if (ax > HALF_LN2) {
+    let hi: number;
+    let lo: number;
+    if (ax < LN2_HALFX3) {
+      k = x0 < 0 ? -1 : 1;
+      hi = x0 < 0 ? x0 + LN2_HI : x0 - LN2_HI;
+      lo = x0 < 0 ? -LN2_LO : LN2_LO;
+    } else {
+      k = (x0 < 0 ? LOG2_E * x0 - 0.5 : LOG2_E * x0 + 0.5) | 0;
+      hi = x0 - k * LN2_HI; // exact
+      lo = k * LN2_LO;
+    }
+    x = hi - lo;
+    c = hi - x - lo;
+  } else if (highWord(ax) < 0x3c900000) {
+    return; // |x| < 2^-54: x itself (still in IO[0])
+  }
+  const halfX = 0.5 * x;
+  const z = x * halfX;
+  const r1 =
+    1 + z * (-0.03333333333333313 + z * (0.0015873015872548146 + z * (-0.0000793650757867488 + z * (0.000004008217827329362 + z * -2.0109921818362437e-7))));
+  let t = 3 - r1 * halfX;
+  let e = z * ((r1 - t) / (6 - x * t));
+  if (k === 0) {
+    IO[0] = x - (x * e - z);
+    return;
+  }
+  const twoPowK = fromWords((1023 + k) << 20, 0);
+  e = x * (e - c) - c;
+  e -= z;
+  if (k === -1) IO[0] = 0.5 * (x - e) - 0.5;
+  else if (k === 1) IO[0] = x < -0.25 ? -2 * (e - (x + 0.5)) : 1 + 2 * (x - e);
+  else if (k <= -2) IO[0] = (1 - (e - x)) * twoPowK - 1; // |k| ≤ 56 here: no overflow path
+  else if (k < 20) {
+    t = fromWords(0x3ff00000 - (0x200000 >> k), 0); // 1 − 2^−k
+    IO[0] = (t - (e - x)) * twoPowK;
+  } else {
+    t = fromWords((1023 - k) << 20, 0); // 2^−k
+    IO[0] = (x - (e + t) + 1) * twoPowK;
+  }
+}
+
 /** k and the top 20 significand bits of x, as splitLog leaves them. */
 const SPLIT = new Int32Array(2);
 
-/** Normal x > 0 as 2^k·(1 + f), 1 + f in [√2/2, √2) (fdlibm's log reduction): returns f, k in SPLIT. */
-function splitLog(x: number): number {
+/**
+ * Normal x = IO[0] > 0 as 2^k·(1 + f), 1 + f in [√2/2, √2) (fdlibm's log reduction): f in IO[1],
+ * k in SPLIT. Nothing crosses the call as a double, should V8 not inline it.
+ */
+function splitLog(): void {
+  const x = IO[0]!;
   const high = highWord(x);
   const hx = high & 0xfffff;
   const i = (hx + 0x95f64) & 0x100000;
   SPLIT[0] = (high >> 20) - 1023 + (i >> 20);
   SPLIT[1] = hx;
-  return withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+  IO[1] = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
 }
 
 export function log(x: number): number {
@@ -286,14 +363,15 @@ export function log(x: number): number {
 }
 
 /** IO[0] = ln IO[0] (fdlibm __ieee754_log, as stdlib's ln). */
-function logStored(): void {
+export function logStored(): void {
   const x = IO[0]!;
   const high = highWord(x);
   if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH) {
     IO[0] = stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
     return;
   }
-  const f = splitLog(x);
+  splitLog();
+  const f = IO[1]!;
   const k = SPLIT[0]!;
   const hx = SPLIT[1]!;
   if ((0xfffff & (2 + hx)) < 3) {
@@ -333,14 +411,15 @@ const LOG10_2_HI = 3.01029995663611771306e-1; // log10(2), 33 bits
 const LOG10_2_LO = 3.69423907715893078616e-13;
 
 /** IO[0] = log10 IO[0] (FreeBSD's e_log10.c as stdlib ports it: log1p's kernel, in extra precision). */
-function log10Stored(): void {
+export function log10Stored(): void {
   const x = IO[0]!;
   const high = highWord(x);
   if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH || x === 1) {
     IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞, and 1 (exactly 0)
     return;
   }
-  const f = splitLog(x);
+  splitLog();
+  const f = IO[1]!;
   const k = SPLIT[0]!;
   const hfsq = 0.5 * f * f;
   const s = f / (2 + f);
@@ -466,7 +545,7 @@ export function pow(x: number, y: number): number {
   return IO[0]!;
 }
 
-function powStored(): void {
+export function powStored(): void {
   const x = IO[0]!;
   const y = IO[1]!;
   const ahx = highWord(x);

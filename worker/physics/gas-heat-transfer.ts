@@ -50,10 +50,23 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
     r = RE_NO_HEAT_TRANSFER;
   }
   const exponent = quirks.nusseltIntegerExponent ? NUSSELT_EXPONENT : GNIELINSKI_EXPONENT;
-  const xi = det.pow(1.82 * det.log10(r) - 1.64, -2);
-  const nu =
-    (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (det.pow(pr, exponent) - 1))) *
-    (1 + det.pow(d / l, exponent));
+  // det-math's bodies through its IO: V8 does not always inline the det.pow/det.log10 wrappers
+  // here, and a call it does not inline boxes its doubles.
+  const io = det.IO;
+  io[0] = r;
+  det.log10Stored();
+  io[0] = 1.82 * io[0]! - 1.64;
+  io[1] = -2;
+  det.powStored();
+  const xi = io[0]!;
+  io[0] = pr;
+  io[1] = exponent;
+  det.powStored();
+  const prPow = io[0]!;
+  io[0] = d / l;
+  io[1] = exponent;
+  det.powStored();
+  const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + io[0]!);
   return (nu * he.lambda) / d;
 }
 

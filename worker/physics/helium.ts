@@ -69,25 +69,65 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   r.tK = tK;
   const pBar = pPa / 1e5;
 
+  // det-math's bodies through its IO array: this function is too large for V8 to inline the
+  // det.pow/det.exp wrappers, and a call it does not inline boxes every double it passes.
+  const io = det.IO;
+
   // Zero-pressure viscosity.
   const pred = pBar / 2.27;
   const tred = tK / 5.19;
-  let xi0 = 0.807 * det.pow(tred, 0.618) - 0.357 * det.exp(-0.449 * tred);
+  io[0] = tred;
+  io[1] = 0.618;
+  det.powStored();
+  const tred0618 = io[0]!;
+  io[0] = -0.449 * tred;
+  det.expStored();
+  let xi0 = 0.807 * tred0618 - 0.357 * io[0]!;
   xi0 = xi0 + 0.018;
   // pow(v, 2), (v, −1), (v, 4) below are fdlibm's exact shortcuts v·v, 1/v, (v·v)·(v·v) (det-math.ts)
-  const fq0 = FQ0_BASE * (1 + 0.00385 * det.pow((tred - 12) * (tred - 12), 0.2498126) * signOf(tred - 12));
+  io[0] = (tred - 12) * (tred - 12);
+  io[1] = 0.2498126;
+  det.powStored();
+  const fq0 = FQ0_BASE * (1 + 0.00385 * io[0]! * signOf(tred - 12));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
-  const a = (0.001245 * det.exp(5.1726 * det.pow(tred, -0.3286))) / tred;
+  io[0] = tred;
+  io[1] = -0.3286;
+  det.powStored();
+  io[0] = 5.1726 * io[0]!;
+  det.expStored();
+  const a = (0.001245 * io[0]!) / tred;
   const b = a * (1.6553 * tred - 1.2723);
   const c = 0.4489 / tred;
-  const d = (1.7368 * det.exp(2.231 * det.pow(tred, -7.6351))) / tred;
+  io[0] = tred;
+  io[1] = -7.6351;
+  det.powStored();
+  io[0] = 2.231 * io[0]!;
+  det.expStored();
+  const d = (1.7368 * io[0]!) / tred;
   const e = 1.3088;
-  const f = 0.9425 * det.exp(-0.1853 * det.pow(tred, 0.4489));
-  const xi =
-    xi0 * (1 + (a * det.pow(pred, e)) / (b * det.pow(pred, f) + 1 / (1 + c * det.pow(pred, d))));
-  const lnXi = det.log(xi / xi0);
+  io[0] = tred;
+  io[1] = 0.4489;
+  det.powStored();
+  io[0] = -0.1853 * io[0]!;
+  det.expStored();
+  const f = 0.9425 * io[0]!;
+  io[0] = pred;
+  io[1] = e;
+  det.powStored();
+  const predE = io[0]!;
+  io[0] = pred;
+  io[1] = f;
+  det.powStored();
+  const predF = io[0]!;
+  io[0] = pred;
+  io[1] = d;
+  det.powStored();
+  const xi = xi0 * (1 + (a * predE) / (b * predF + 1 / (1 + c * io[0]!)));
+  io[0] = xi / xi0;
+  det.logStored();
+  const lnXi = io[0]!;
   const fq = 1 + (fq0 - 1) * (1 / (xi / xi0) - 0.007 * (lnXi * lnXi * (lnXi * lnXi)));
   r.eta = (xi * fq) / XI;
 
@@ -97,7 +137,9 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
 
   const lambda0 = eta0 * 2.5 * CV_HELIUM * 0.99;
   const rhoRed = r.rho / ROKR;
-  r.lambda = lambda0 + (0.121 * (det.exp(0.15 * rhoRed) - 1)) / LAMBDA_EXCESS_DIVISOR;
+  io[0] = 0.15 * rhoRed;
+  det.expStored();
+  r.lambda = lambda0 + (0.121 * (io[0]! - 1)) / LAMBDA_EXCESS_DIVISOR;
 
   r.nue = r.eta / r.rho;
   return r;

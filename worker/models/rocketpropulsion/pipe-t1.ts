@@ -39,8 +39,12 @@ function frictionFactorAbove(re: number, k: number, reBound: number): number {
   if (re < 1) return 0;
   if (re <= reBound) return 64 / re;
   let la = 0.0515;
+  // log10 through det-math's IO: V8 does not always inline det.log10 here, and the call then boxes its doubles
+  const io = det.IO;
   for (let i = 0; i < 6; i++) {
-    const lg = det.log10(2.51 / re / Math.sqrt(la) + k / 3.71);
+    io[0] = 2.51 / re / Math.sqrt(la) + k / 3.71;
+    det.log10Stored();
+    const lg = io[0]!;
     la = 0.25 / (lg * lg);
   }
   return la;
