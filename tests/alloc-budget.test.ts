@@ -55,11 +55,13 @@ async function warmStepBytes(name: string, steps: number, profile: SimulationPro
  * exp, log, log10 and pow box nothing where V8 inlines their tiny wrappers; measured now 2.8–3.6 KB
  * (engine-off, both profiles), 20–23 KB (burn, osk-3.7) and 31–47 KB (burn, corrected, whose level
  * differs from one process to the next); before
- * det-math 1.1, 0.7 and 8.5 KB (docs/performance.md).
+ * det-math 1.1, 0.7 and 8.5 KB (docs/performance.md). With det-math's own expm1 and its bodies
+ * called through its IO array in helium, gasWallAlpha and the pipe: 2.6–3.0 KB (engine-off, both),
+ * 10.4–11.4 KB (burn, osk-3.7) and 10.9–18 KB (burn, corrected).
  */
 const LIMIT_BYTES: Readonly<Record<string, Readonly<Record<string, number>>>> = {
-  'engine-off-2012': { 'osk-3.7': 5 * 1024, corrected: 4.5 * 1024 },
-  'engine-on-factor10': { 'osk-3.7': 32 * 1024, corrected: 64 * 1024 },
+  'engine-off-2012': { 'osk-3.7': 4 * 1024, corrected: 4 * 1024 },
+  'engine-on-factor10': { 'osk-3.7': 14 * 1024, corrected: 24 * 1024 },
 };
 
 const CASES = [
