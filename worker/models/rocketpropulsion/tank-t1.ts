@@ -179,7 +179,11 @@ function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): vo
     let gr = G_LOAD * len3 * (tw - tf);
     gr = gr / (((inLiquid ? nueLiq2 : nueGas2) * (tw + tf)) / 2);
     gr = Math.abs(gr);
-    const nu = k === 4 ? NU_LG_C * det.pow(gr * t.prGas, NU_LG_EXP) : NU_WALL_C * det.pow(gr * (inLiquid ? t.prLiq : t.prGas), NU_WALL_EXP);
+    // pow's body through det-math's IO: inside the integrator V8 does not inline det.pow here, and the call boxes its doubles
+    det.IO[0] = gr * (k === 4 || !inLiquid ? t.prGas : t.prLiq);
+    det.IO[1] = k === 4 ? NU_LG_EXP : NU_WALL_EXP;
+    det.powStored();
+    const nu = (k === 4 ? NU_LG_C : NU_WALL_C) * det.IO[0]!;
     const alpha = (nu * (inLiquid ? t.lamLiq : t.lamGas)) / len;
     const q = SURFACE_AREA[k]! * alpha * (tw - tf);
     if (k === 0) t.qOuterGas = q;
