@@ -23,6 +23,7 @@
  * before or after it), maximises with ⤢ or a double-click on its title, and the layout is kept
  * in localStorage. Below 760 px the panels stack, one per row, at full width.
  */
+import { button } from './dom.js';
 import type { LogLevel, SimToUi, UiToSim } from '../../worker/protocol.js';
 import type { TelemetryStore } from './telemetry-store.js';
 
@@ -286,13 +287,8 @@ export class Workspace {
         root.setAttribute('aria-label', t);
       },
       addTool: (label, id, tip, onClick) => {
-        const b = document.createElement('button');
-        b.type = 'button';
-        b.textContent = label;
-        b.title = tip;
-        b.dataset['testid'] = id;
+        const b = button(label, id, tip, onClick);
         b.setAttribute('aria-label', tip);
-        b.addEventListener('click', onClick);
         head.append(b);
         return b;
       },

@@ -13,7 +13,7 @@ import { setDiagnostics, type Diagnostic as CmDiagnostic } from '@codemirror/lin
 import type { Catalogue, Diagnostic } from '../../../worker/protocol.js';
 import type { Panel, PanelFrame } from '../panels.js';
 import type { Studio } from '../schematic/studio.js';
-import { button } from '../schematic/dom.js';
+import { button } from '../dom.js';
 import { complete } from './completion.js';
 import { editorState, lineSeparatorOf } from './document.js';
 import './editor.css';

@@ -14,7 +14,7 @@ import type { Studio } from './studio.js';
 import { drawSymbol, LABEL_SPACE, svg } from './symbols.js';
 import { VariableSheet } from './variable-sheet.js';
 import { formatValue } from './format.js';
-import { button } from './dom.js';
+import { button } from '../dom.js';
 import schematicCss from './schematic.css?raw';
 import './panel.css';
 

@@ -7,7 +7,7 @@
 import type { ClassEntry, DiagramNode, VariableEntry } from '../../../worker/protocol.js';
 import type { TelemetryStore } from '../telemetry-store.js';
 import type { Studio } from './studio.js';
-import { button } from './dom.js';
+import { button } from '../dom.js';
 
 const NUMERIC = new Set(['double', 'int', 'long', 'boolean']);
 const REDRAW_MS = 100;

@@ -1,4 +1,4 @@
-/** A toolbar button of the schematic, the variable sheet and the editor. */
+/** A toolbar button (panel headers, the schematic, the variable sheet, the editor). */
 export function button(label: string, testId: string, title: string, onClick: () => void): HTMLButtonElement {
   const b = document.createElement('button');
   b.type = 'button';
