@@ -170,10 +170,14 @@ describe('startServer', () => {
     expect(logs.some((l) => l.includes('refused a client from origin http://evil.example'))).toBe(true);
   });
 
+  // A client that takes every row of a full-speed FakeSim (a million steps a second) falls behind
+  // and is dropped, as documented; these clients ask for fewer rows so that only the command counts.
+  const fewRows = (url: string) => `${url}?rate=100`;
+
   it('disconnect closes that client only and the run goes on', async () => {
     const { url, sim } = await start();
-    const a = new SimClient(url);
-    const b = new SimClient(url);
+    const a = new SimClient(fewRows(url));
+    const b = new SimClient(fewRows(url));
     await Promise.all([a.opened, b.opened]);
     await a.command('run');
     expect((await a.command('disconnect')).reply).toBe('[DISCONNECT] Command successful: "disconnect".');
@@ -220,8 +224,8 @@ describe('startServer', () => {
 
   it('shutdown from one client finishes the table and closes every client', async () => {
     const { url, sim } = await start();
-    const a = new SimClient(url);
-    const b = new SimClient(url);
+    const a = new SimClient(fewRows(url));
+    const b = new SimClient(fewRows(url));
     await Promise.all([a.opened, b.opened]);
     await a.command('run');
     await b.until(() => b.frames.length > 5);

@@ -630,7 +630,8 @@ describe('browser MMI at full speed: first use, hold, console, layout, plots, fi
     await byId('connect-ok').click();
     await poll(() => byId('log').textContent()).toContain('Back to the in-page simulator.');
     expect(await byId('source').textContent()).toMatch(/^Rocket-Stage-Simulation\.xml · .*in-page worker$/);
-    expect(await byId('run-state-step').textContent()).toBe(stepBefore);
+    // The header shows the remote's empty status until the next frame draws the local one.
+    await poll(() => byId('run-state-step').textContent()).toBe(stepBefore);
     expect(await page.locator('[data-testid^="plot-"][data-testid$="-title"]').count()).toBe(plotsBefore);
     expect(await page.locator('[data-testid^="plot-"]:visible').count()).toBeGreaterThan(0);
     expect(await command('get 20_Engine thrust')).toMatch(/^\[GET\] Command successful/);
