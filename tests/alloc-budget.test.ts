@@ -64,12 +64,13 @@ const LIMIT_BYTES: Readonly<Record<string, Readonly<Record<string, number>>>> = 
   'engine-on-factor10': { 'osk-3.7': 14 * 1024, corrected: 24 * 1024 },
 };
 
+/** `withinBudget`: the case's warm step fits BUDGET_BYTES already (the burn does not yet: issue 13). */
 const CASES = [
-  { name: 'engine-off-2012', steps: 731 },
-  { name: 'engine-on-factor10', steps: 300 },
+  { name: 'engine-off-2012', steps: 731, withinBudget: true },
+  { name: 'engine-on-factor10', steps: 300, withinBudget: false },
 ] as const;
 
-describe.each(CASES)('a warm step of $name', ({ name, steps }) => {
+describe.each(CASES)('a warm step of $name', ({ name, steps, withinBudget }) => {
   it.each(PROFILES)(`allocates less than today's limit under %s`, async (physics, profile) => {
     const r = await warmStepBytes(name, steps, profile);
     expect(r.rowsPerStep).toBeGreaterThanOrEqual(0.1);
@@ -77,8 +78,9 @@ describe.each(CASES)('a warm step of $name', ({ name, steps }) => {
     expect(r.bytes).toBeLessThan(LIMIT_BYTES[name]![physics]!);
   });
 
-  // Open (issue 13): the budget. Turns red once a step fits it; then make it a plain `it`.
-  it.fails.each(PROFILES)(`allocates less than ${BUDGET_BYTES} bytes under %s`, async (_physics, profile) => {
+  // Where the budget is still open (issue 13) this is an expected failure: it turns red once a
+  // step fits it; then mark the case withinBudget.
+  (withinBudget ? it : it.fails).each(PROFILES)(`allocates less than ${BUDGET_BYTES} bytes under %s`, async (_physics, profile) => {
     expect((await warmStepBytes(name, steps, profile)).bytes).toBeLessThan(BUDGET_BYTES);
   });
 });

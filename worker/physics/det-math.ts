@@ -560,5 +560,7 @@ export function powStored(): void {
   else if (y === 3) IO[0] = x * x * x;
   else if (y === 4) IO[0] = x * x * (x * x);
   else if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000) powPositive();
-  else IO[0] = fdlibmPow(x, y); // x ≤ 0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
+  // +0^y as fdlibm gives it: frequent (a wall at its fluid's temperature), and a call to stdlib boxes its doubles
+  else if (ahx === 0 && x === 0) IO[0] = y > 0 ? 0 : Infinity;
+  else IO[0] = fdlibmPow(x, y); // x < 0, −0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
 }

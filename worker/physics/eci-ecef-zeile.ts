@@ -73,6 +73,8 @@ const U_DOT = zeroMat3();
 const U_V = [0, 0, 0];
 const U_DOT_R = [0, 0, 0];
 const TIMES: ZeileTimes = { jd2000Ut1: 0, gmst: 0 };
+/** sin and cos of one angle from one argument reduction, with no double crossing a call (det.sincos). */
+const SIN_COS = new Float64Array(2);
 const NO_OPTIONS: ZeileOptions = {};
 
 export interface ZeileOptions {
@@ -109,43 +111,58 @@ export function zeileEciToEcef(
 
   // Precession (IAU 1976), angles in arcsec then rad.
   const t = jd2000Tt / 36525;
-  const t2 = det.pow(t, 2);
-  const t3 = det.pow(t, 3);
+  const t2 = t * t; // pow(t, 2) and pow(t, 3) are fdlibm's exact t·t and t·t·t (det-math.ts)
+  const t3 = t * t * t;
   let zeta = 2306.2181 * t + 0.30188 * t2 + 0.017998 * t3;
   let th = 2004.3109 * t - 0.42665 * t2 - 0.041833 * t3;
   let z = zeta + 0.7928 * t2 + 0.000205 * t3;
   zeta = arcsecToRad(zeta, pi);
   th = arcsecToRad(th, pi);
   z = arcsecToRad(z, pi);
-  const sz = det.sin(z);
-  const cz = det.cos(z);
-  const sc = det.sin(zeta);
-  const cc = det.cos(zeta);
-  const st = det.sin(th);
-  const ct = det.cos(th);
+  const sc = SIN_COS;
+  sc[0] = z;
+  det.sincos(sc);
+  const sz = sc[0]!;
+  const cz = sc[1]!;
+  sc[0] = zeta;
+  det.sincos(sc);
+  const sZeta = sc[0]!;
+  const cZeta = sc[1]!;
+  sc[0] = th;
+  det.sincos(sc);
+  const st = sc[0]!;
+  const ct = sc[1]!;
   const p = P;
-  p[0]![0] = -sz * sc + cz * ct * cc;
-  p[0]![1] = -sz * cc - cz * ct * sc;
+  p[0]![0] = -sz * sZeta + cz * ct * cZeta;
+  p[0]![1] = -sz * cZeta - cz * ct * sZeta;
   p[0]![2] = -cz * st;
-  p[1]![0] = cz * sc + sz * ct * cc;
-  p[1]![1] = cz * cc - sz * ct * sc;
+  p[1]![0] = cz * sZeta + sz * ct * cZeta;
+  p[1]![1] = cz * cZeta - sz * ct * sZeta;
   p[1]![2] = -sz * st;
-  p[2]![0] = st * cc;
-  p[2]![1] = -st * sc;
+  p[2]![0] = st * cZeta;
+  p[2]![1] = -st * sZeta;
   p[2]![2] = ct;
 
   // One-term nutation driven by the Moon's ascending node.
   let om = 125 * 3600 + 2 * 60 + 40.28 - (1934 * 3600 + 8 * 60 + 10.539) * t + 7.455 * t2 + 0.008 * t3;
   om = arcsecToRad(om, pi);
-  const dp = ((-17.2 / 3600) * pi) / 180 * det.sin(om);
-  const de = ((9.203 / 3600) * pi) / 180 * det.cos(om);
+  sc[0] = om;
+  det.sincos(sc);
+  const dp = ((-17.2 / 3600) * pi) / 180 * sc[0]!;
+  const de = ((9.203 / 3600) * pi) / 180 * sc[1]!;
   const e = (23.43929111 * pi) / 180;
-  const ce = det.cos(e);
-  const se = det.sin(e);
-  const ced = det.cos(e + de);
-  const sed = det.sin(e + de);
-  const cdp = det.cos(dp);
-  const sdp = det.sin(dp);
+  sc[0] = e;
+  det.sincos(sc);
+  const se = sc[0]!;
+  const ce = sc[1]!;
+  sc[0] = e + de;
+  det.sincos(sc);
+  const sed = sc[0]!;
+  const ced = sc[1]!;
+  sc[0] = dp;
+  det.sincos(sc);
+  const sdp = sc[0]!;
+  const cdp = sc[1]!;
   const n = N;
   n[0]![0] = cdp;
   n[0]![1] = -ce * sdp;
@@ -159,8 +176,10 @@ export function zeileEciToEcef(
 
   const gmst = zeileGmst(jd2000Ut1);
   const earthAngle = apparent ? gmst + dp * ce : gmst;
-  const cg = det.cos(earthAngle);
-  const sg = det.sin(earthAngle);
+  sc[0] = earthAngle;
+  det.sincos(sc);
+  const sg = sc[0]!;
+  const cg = sc[1]!;
   const theta = THETA;
   theta[0]![0] = cg;
   theta[0]![1] = sg;
