@@ -24,6 +24,18 @@ const MAX_EXP_ARG = 708;
 const MIN_X = det.pow(2, -1000);
 const MAX_X = det.pow(2, 1000);
 
+/**
+ * 2^m for the exponents ddExp scales by (|m| ≤ 1022), by exact doubling and halving: what
+ * det.pow(2, m) gives, without a call that boxes its doubles.
+ */
+const POWERS_OF_TWO_BIAS = 1074;
+const POWERS_OF_TWO = new Float64Array(2 * POWERS_OF_TWO_BIAS + 1);
+POWERS_OF_TWO[POWERS_OF_TWO_BIAS] = 1;
+for (let m = 1; m <= POWERS_OF_TWO_BIAS; m++) {
+  POWERS_OF_TWO[POWERS_OF_TWO_BIAS + m] = POWERS_OF_TWO[POWERS_OF_TWO_BIAS + m - 1]! * 2;
+  POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m] = POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m + 1]! / 2;
+}
+
 /** Result of the double-double helpers, R[0] + R[1] (a typed array is faster than module lets). */
 const R = new Float64Array(2);
 
@@ -149,7 +161,7 @@ function ddExp(): void {
   const tl = EXP_LO[j]!;
   ddMul(th, tl, R[0], R[1]);
   ddAdd(th, tl, R[0], R[1]);
-  const p = det.pow(2, (k - j) / EXP_TABLE_SIZE); // exact for integer powers
+  const p = POWERS_OF_TWO[(k - j) / EXP_TABLE_SIZE + POWERS_OF_TWO_BIAS]!;
   R[0] *= p;
   R[1] *= p;
 }
@@ -160,27 +172,37 @@ function ddExp(): void {
  * trace at engine-on step 5); the product is carried in double-double precision instead.
  */
 export function javaPowInt(x: number, n: number): number {
+  IO[0] = x;
+  javaPowIntStored(n);
+  return IO[0]!;
+}
+
+/** IO[0] = javaPowInt(IO[0], n). */
+export function javaPowIntStored(n: number): void {
+  const x = IO[0]!;
   // Up to n = 2 a single rounding is exact already.
-  if (n === 0) return 1;
-  if (n === 1) return x;
-  if (n === 2) return x * x;
-  // twoProd written out (and x split once): a call would box its doubles.
-  let t = SPLIT * x;
-  const xh = t - (t - x);
-  const xl = x - xh;
-  let hi = x;
-  let lo = 0;
-  for (let k = 1; k < n; k++) {
-    const p = hi * x;
-    t = SPLIT * hi;
-    const hh = t - (t - hi);
-    const hl = hi - hh;
-    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
-    hi = p + e;
-    lo = e - (hi - p);
+  if (n === 0) IO[0] = 1;
+  else if (n === 1) IO[0] = x;
+  else if (n === 2) IO[0] = x * x;
+  else {
+    // twoProd written out (and x split once): a call would box its doubles.
+    let t = SPLIT * x;
+    const xh = t - (t - x);
+    const xl = x - xh;
+    let hi = x;
+    let lo = 0;
+    for (let k = 1; k < n; k++) {
+      const p = hi * x;
+      t = SPLIT * hi;
+      const hh = t - (t - hi);
+      const hl = hi - hh;
+      const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
+      hi = p + e;
+      lo = e - (hi - p);
+    }
+    // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
+    IO[0] = Number.isFinite(hi) ? hi : det.pow(x, n);
   }
-  // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
-  return Number.isFinite(hi) ? hi : det.pow(x, n);
 }
 
 /**
@@ -237,17 +259,44 @@ export function javaPowers(x: number, n: number, out: Float64Array): void {
   }
 }
 
+/**
+ * Arguments and results of the …Stored bodies: the exported functions are a store, a call and a
+ * load, small enough for V8 to inline at every call site, so that no double crosses the call of
+ * the large body (which would box each one). Callers that V8 does not let inline even the wrapper
+ * write IO themselves.
+ */
+export const IO = new Float64Array(2);
+
 /** The correctly rounded x^y where that is cheap to guarantee; Math.pow at the edges. */
 export function javaPow(x: number, y: number): number {
-  if (y === 2) return x * x;
+  IO[0] = x;
+  IO[1] = y;
+  javaPowStored();
+  return IO[0]!;
+}
+
+/** IO[0] = javaPow(IO[0], IO[1]). */
+export function javaPowStored(): void {
+  const x = IO[0]!;
+  const y = IO[1]!;
+  if (y === 2) {
+    IO[0] = x * x;
+    return;
+  }
   if (y === 0 || y === 1 || x === 1 || !(x > 0) || !Number.isFinite(y) || x < MIN_X || x > MAX_X) {
     if (x < 0 && Number.isInteger(y) && Number.isFinite(x)) {
-      const r = javaPow(-x, y);
-      return Math.abs(y) % 2 === 1 ? -r : r;
+      IO[0] = -x;
+      javaPowStored();
+      if (Math.abs(y) % 2 === 1) IO[0] = -IO[0]!;
+      return;
     }
-    return det.pow(x, y);
+    IO[0] = det.pow(x, y);
+    return;
   }
-  if (y === 0.5) return Math.sqrt(x);
+  if (y === 0.5) {
+    IO[0] = Math.sqrt(x);
+    return;
+  }
   // ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double.
   const l0 = det.log(x);
   R[0] = l0;
@@ -259,9 +308,12 @@ export function javaPow(x: number, y: number): number {
   twoProd(y, lh);
   const ph = R[0] + (R[1] + y * ll);
   const pl = R[1] + y * ll - (ph - R[0]);
-  if (!(Math.abs(ph) <= MAX_EXP_ARG)) return det.pow(x, y);
+  if (!(Math.abs(ph) <= MAX_EXP_ARG)) {
+    IO[0] = det.pow(x, y);
+    return;
+  }
   R[0] = ph;
   R[1] = pl;
   ddExp();
-  return R[0] + R[1];
+  IO[0] = R[0] + R[1];
 }

@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_AGAIN, STEP_OK } from '../../kernel/model.js';
 import { nasaAtmosphere } from '../../physics/atmosphere.js';
-import { javaPow, javaPowInt } from '../../physics/java-pow.js';
+import { javaPow, javaPowers } from '../../physics/java-pow.js';
 
 /** OSK's GLoad.load(): a constant 9.81 m/s². */
 const G_LOAD = 9.81;
@@ -27,17 +27,15 @@ const NEWTON_FALLBACK_PE = 1e2;
 const NEWTON_TOLERANCE = 0.00001;
 const NEWTON_MAX_ITER = 100;
 
-/** Characteristic velocity [m/s] of the mixture (CEA fit for ~20 bar chamber pressure). */
-function characteristicVelocity(of: number): number {
-  return (
-    -0.1481 * javaPowInt(of, 6) +
-    4.3126 * javaPowInt(of, 5) -
-    50.87 * javaPowInt(of, 4) +
-    309.5 * javaPowInt(of, 3) -
-    1011.1 * javaPowInt(of, 2) +
-    1549.9 * of +
-    880.12
-  );
+/**
+ * Powers 0…6 of the mixture ratio the fits below are evaluated at, each as Java's Math.pow gives
+ * it (javaPowers): filled once for both fits, with no double crossing a call.
+ */
+const OF_POWERS = new Float64Array(7);
+
+/** Characteristic velocity [m/s] of the mixture at the O/F in OF_POWERS (CEA fit for ~20 bar chamber pressure). */
+function characteristicVelocity(p: Float64Array): number {
+  return -0.1481 * p[6]! + 4.3126 * p[5]! - 50.87 * p[4]! + 309.5 * p[3]! - 1011.1 * p[2]! + 1549.9 * p[1]! + 880.12;
 }
 
 /**
@@ -57,20 +55,13 @@ export const OF_FIT_RANGE: readonly [number, number] = [0.5, 4.0];
 function beyondFitRange(of: number): { cstar: number; k: number } {
   const edge = of < OF_FIT_RANGE[0] ? OF_FIT_RANGE[0] : OF_FIT_RANGE[1];
   const share = (x: number) => (of < OF_FIT_RANGE[0] ? x / (1 + x) : 1 / (1 + x));
-  return { cstar: characteristicVelocity(edge) * Math.sqrt(share(of) / share(edge)), k: isentropicExponent(edge) };
+  javaPowers(edge, 6, OF_POWERS);
+  return { cstar: characteristicVelocity(OF_POWERS) * Math.sqrt(share(of) / share(edge)), k: isentropicExponent(OF_POWERS) };
 }
 
-/** Isentropic exponent of the combustion gas. */
-function isentropicExponent(of: number): number {
-  return (
-    -7e-7 * javaPowInt(of, 6) -
-    0.0001 * javaPowInt(of, 5) +
-    0.0034 * javaPowInt(of, 4) -
-    0.0324 * javaPowInt(of, 3) +
-    0.1493 * javaPowInt(of, 2) -
-    0.3251 * of +
-    1.5081
-  );
+/** Isentropic exponent of the combustion gas at the O/F in OF_POWERS. */
+function isentropicExponent(p: Float64Array): number {
+  return -7e-7 * p[6]! - 0.0001 * p[5]! + 0.0034 * p[4]! - 0.0324 * p[3]! + 0.1493 * p[2]! - 0.3251 * p[1]! + 1.5081;
 }
 
 /**
@@ -172,8 +163,9 @@ export class Engine extends defineModel({
     this.pin1 = this.inputPortOxidizer.pressure;
     this.pc = 0.5 * (this.pin0 + this.pin1);
     if (this.ctx.quirks.engineFitsUnbounded || (this.OF >= OF_FIT_RANGE[0] && this.OF <= OF_FIT_RANGE[1])) {
-      this.cstar = characteristicVelocity(this.OF);
-      this.k = isentropicExponent(this.OF);
+      javaPowers(this.OF, 6, OF_POWERS);
+      this.cstar = characteristicVelocity(OF_POWERS);
+      this.k = isentropicExponent(OF_POWERS);
     } else {
       this.ctx.log.warnOnce(`Engine: mixture ratio OF outside the c* and k fits' range ${OF_FIT_RANGE.join('–')}: c* extrapolated as a diluted mixture, k held at the range edge`, this.name);
       ({ cstar: this.cstar, k: this.k } = beyondFitRange(this.OF));

@@ -21,8 +21,18 @@ const MAX_ROUGHNESS = 5e-2;
  * the relative roughness k/d.
  */
 export function frictionFactor(re: number, k: number): number {
-  return frictionFactorAbove(re, k, laminarBound(k));
+  FRICTION_IO[0] = re;
+  FRICTION_IO[1] = k;
+  FRICTION_IO[2] = laminarBound(k);
+  frictionFactorStored();
+  return FRICTION_IO[0]!;
 }
+
+/**
+ * Re, the roughness k and laminarBound(k) in, the friction factor out (in FRICTION_IO[0]): the
+ * pipe's iteration passes no doubles to a call V8 may not inline, which would box each one.
+ */
+const FRICTION_IO = new Float64Array(3);
 
 /** The Re up to which frictionFactor is laminar: it depends on the roughness only. */
 function laminarBound(k: number): number {
@@ -34,20 +44,24 @@ function laminarBound(k: number): number {
   return reBound;
 }
 
-/** frictionFactor with laminarBound(k) given. */
-function frictionFactorAbove(re: number, k: number, reBound: number): number {
-  if (re < 1) return 0;
-  if (re <= reBound) return 64 / re;
-  let la = 0.0515;
-  // log10 through det-math's IO: V8 does not always inline det.log10 here, and the call then boxes its doubles
-  const io = det.IO;
-  for (let i = 0; i < 6; i++) {
-    io[0] = 2.51 / re / Math.sqrt(la) + k / 3.71;
-    det.log10Stored();
-    const lg = io[0]!;
-    la = 0.25 / (lg * lg);
+/** frictionFactor of FRICTION_IO's Re, k and laminar bound, into FRICTION_IO[0]. */
+function frictionFactorStored(): void {
+  const re = FRICTION_IO[0]!;
+  const k = FRICTION_IO[1]!;
+  if (re < 1) FRICTION_IO[0] = 0;
+  else if (re <= FRICTION_IO[2]!) FRICTION_IO[0] = 64 / re;
+  else {
+    let la = 0.0515;
+    // log10 through det-math's IO: V8 does not always inline det.log10 here, and the call then boxes its doubles
+    const io = det.IO;
+    for (let i = 0; i < 6; i++) {
+      io[0] = 2.51 / re / Math.sqrt(la) + k / 3.71;
+      det.log10Stored();
+      const lg = io[0]!;
+      la = 0.25 / (lg * lg);
+    }
+    FRICTION_IO[0] = la;
   }
-  return la;
 }
 
 export class PipeT1 extends defineModel(
@@ -110,7 +124,11 @@ export class PipeT1 extends defineModel(
       this.boundRoughness = this.surfaceRoughness;
       this.reBound = laminarBound(this.surfaceRoughness);
     }
-    const zeta = (frictionFactorAbove(re, this.surfaceRoughness, this.reBound) * this.length) / d;
+    FRICTION_IO[0] = re;
+    FRICTION_IO[1] = this.surfaceRoughness;
+    FRICTION_IO[2] = this.reBound;
+    frictionFactorStored();
+    const zeta = (FRICTION_IO[0]! * this.length) / d;
     this.pout = this.pin - (he.rho / 2) * (v * v) * zeta;
 
     this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
