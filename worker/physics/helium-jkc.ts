@@ -4,7 +4,6 @@
  * 40 bar from 0 to 320 bar, linear in p between two nodes.
  */
 import type { SimLog } from '../kernel/log.js';
-import * as det from './det-math.js';
 
 /** KOEFF[power][pressure node]; node j sits at 40·j bar. */
 const KOEFF: readonly (readonly number[])[] = [
@@ -45,24 +44,40 @@ export function javaInt(x: number): number {
 /** T^0 … T^4 of the current call (Math.pow, as the reference), shared by its two pressure nodes. */
 const T_POWERS = new Float64Array(POWERS);
 
-/** Σ_i KOEFF[i][j]·T^i with the powers in T_POWERS, summed from i = 0 as the reference does. */
-function nodePolynomial(j: number, log?: SimLog): number {
-  let p = 0;
-  for (let i = 0; i < POWERS; i++) p = p + jkcParam(i, j, log) * T_POWERS[i]!;
-  return p;
-}
-
 /**
  * Joule-Kelvin coefficient [K/bar] at p [bar] and T [K], with the reference's sign: negative
  * (the table holds the positive cooling-on-expansion value, and the models negate it).
  * Above 320 bar the last interval is extrapolated.
  */
 export function jouleKelvinCoefficient(pBar: number, tK: number, log?: SimLog): number {
+  JKC_IO[0] = pBar;
+  JKC_IO[1] = tK;
+  jouleKelvinStored(log);
+  return JKC_IO[0]!;
+}
+
+/**
+ * p [bar] and T [K] in, the coefficient out (JKC_IO[0]): the wrapper above is small enough for V8
+ * to inline, so that no double crosses the call of the body (which would box each one).
+ */
+const JKC_IO = new Float64Array(2);
+
+function jouleKelvinStored(log: SimLog | undefined): void {
+  const pBar = JKC_IO[0]!;
+  const tK = JKC_IO[1]!;
   const node = javaInt(pBar / NODE_STEP_BAR + 1);
   const lo = node <= NODES - 1 ? node - 1 : NODES - 2;
-  for (let i = 0; i < POWERS; i++) T_POWERS[i] = det.pow(tK, i);
-  const p1 = nodePolynomial(lo, log);
-  const p2 = nodePolynomial(lo + 1, log);
+  // det.pow(T, i) for i = 0…4 is fdlibm's exact 1, T, T·T, T·T·T, (T·T)·(T·T) (det-math.ts)
+  T_POWERS[0] = 1;
+  T_POWERS[1] = tK;
+  T_POWERS[2] = tK * tK;
+  T_POWERS[3] = tK * tK * tK;
+  T_POWERS[4] = tK * tK * (tK * tK);
+  // Σ_i KOEFF[i][j]·T^i of the two nodes, each summed from i = 0 as the reference does.
+  let p1 = 0;
+  let p2 = 0;
+  for (let i = 0; i < POWERS; i++) p1 = p1 + jkcParam(i, lo, log) * T_POWERS[i]!;
+  for (let i = 0; i < POWERS; i++) p2 = p2 + jkcParam(i, lo + 1, log) * T_POWERS[i]!;
   const jkc = p1 + ((p2 - p1) * (pBar - (node - 1) * NODE_STEP_BAR)) / NODE_STEP_BAR;
-  return jkc * -1.0;
+  JKC_IO[0] = jkc * -1.0;
 }

@@ -36,6 +36,14 @@ for (let m = 1; m <= POWERS_OF_TWO_BIAS; m++) {
   POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m] = POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m + 1]! / 2;
 }
 
+/**
+ * Arguments and results of the …Stored bodies: the exported functions are a store, a call and a
+ * load, small enough for V8 to inline at every call site, so that no double crosses the call of
+ * the large body (which would box each one). Callers that V8 does not let inline even the wrapper
+ * write IO themselves.
+ */
+export const IO = new Float64Array(2);
+
 /** Result of the double-double helpers, R[0] + R[1] (a typed array is faster than module lets). */
 const R = new Float64Array(2);
 
@@ -211,11 +219,18 @@ export function javaPowIntStored(n: number): void {
  * which yields the same roundings as computing every power afresh.
  */
 export function javaPowSeries(c: readonly number[], x: number): number {
+  IO[0] = x;
+  javaPowSeriesStored(c);
+  return IO[0]!;
+}
+
+/** IO[0] = javaPowSeries(c, IO[0]). */
+export function javaPowSeriesStored(c: readonly number[]): void {
+  const x = IO[0]!;
   const n = c.length;
-  if (n === 0) return 0;
-  let s = 0 + c[0]! * 1;
-  if (n === 1) return s;
-  s = s + c[1]! * x;
+  let s = 0;
+  if (n > 0) s = 0 + c[0]! * 1;
+  if (n > 1) s = s + c[1]! * x;
   let t = SPLIT * x;
   const xh = t - (t - x);
   const xl = x - xh;
@@ -231,7 +246,7 @@ export function javaPowSeries(c: readonly number[], x: number): number {
     lo = e - (hi - p);
     s = s + c[i]! * (Number.isFinite(hi) ? hi : det.pow(x, i));
   }
-  return s;
+  IO[0] = s;
 }
 
 /**
@@ -240,6 +255,13 @@ export function javaPowSeries(c: readonly number[], x: number): number {
  * or several powers of it share one evaluation.
  */
 export function javaPowers(x: number, n: number, out: Float64Array): void {
+  IO[0] = x;
+  javaPowersStored(n, out);
+}
+
+/** javaPowers of IO[0]. */
+export function javaPowersStored(n: number, out: Float64Array): void {
+  const x = IO[0]!;
   out[0] = 1;
   if (n >= 1) out[1] = x;
   let t = SPLIT * x;
@@ -258,14 +280,6 @@ export function javaPowers(x: number, n: number, out: Float64Array): void {
     out[i] = Number.isFinite(hi) ? hi : det.pow(x, i);
   }
 }
-
-/**
- * Arguments and results of the …Stored bodies: the exported functions are a store, a call and a
- * load, small enough for V8 to inline at every call site, so that no double crosses the call of
- * the large body (which would box each one). Callers that V8 does not let inline even the wrapper
- * write IO themselves.
- */
-export const IO = new Float64Array(2);
 
 /** The correctly rounded x^y where that is cheap to guarantee; Math.pow at the edges. */
 export function javaPow(x: number, y: number): number {

@@ -97,8 +97,7 @@ export class HPBottleT1 extends defineModel({
       (this.qHFlow * dt) / (m * CV_HELIUM) + (this.mftotal * t0 * dt) / m - (h * this.mftotal * dt) / (m * CV_HELIUM);
     this.ttotal = t0 + dT;
     this.mtotal = m - dm;
-    const rho = this.mtotal / this.volume;
-    this.ptotal = this.realGasPressure(rho, this.ttotal);
+    this.updateRealGasPressure();
 
     const he = helium(this.ptotal, this.ttotal, this.gas);
     const tw = this.twall;
@@ -124,12 +123,15 @@ export class HPBottleT1 extends defineModel({
   }
 
   /**
-   * Pressure p with p = Z(p)·ρ·R·T by a stepped search: steps of 1 MPa upwards from 0.7·ρRT,
+   * ptotal from the gas mass and temperature: p with p = Z(p)·ρ·R·T by a stepped search: steps of 1 MPa upwards from 0.7·ρRT,
    * stepping back and dividing the step by 10 whenever the guess overshoots, until the relative
    * residual is at most 1% of epsrel. OSK 3.7 behaviour, kept in both profiles: if the search reaches its upper end
-   * (1.1·pinit) it returns the last value computed, converged or not (0 if none).
+   * (1.1·pinit) it takes the last value computed, converged or not (0 if none).
    */
-  private realGasPressure(rho: number, t: number): number {
+  private updateRealGasPressure(): void {
+    // From the fields, not arguments: no double crosses a call V8 may not inline (each would be boxed).
+    const rho = this.mtotal / this.volume;
+    const t = this.ttotal;
     const faktor = compressibilityFactor(t);
     const tol = 0.01 * this.ctx.epsrel;
     let lo = 0.7 * rho * R_HELIUM * t;
@@ -147,7 +149,7 @@ export class HPBottleT1 extends defineModel({
         guess = lo;
       }
     }
-    return p;
+    this.ptotal = p;
   }
 
   override iterationStep(): number {
