@@ -53,6 +53,8 @@ export class TableWriter {
   private readonly factor: number;
   /** Spaces before each value when alignHeader found the header longer than the value. */
   private padding: string[];
+  /** The texts of the row being written, reused from row to row. */
+  private readonly cells: string[];
   private headers: string[];
   private stepcount = 1;
   private rows = 0;
@@ -69,6 +71,7 @@ export class TableWriter {
     this.newline = opts.newline ?? '\n';
     this.factor = opts.factor > 0 ? Math.trunc(opts.factor) : 1;
     this.padding = columns.map(() => '');
+    this.cells = columns.map(() => '');
     this.headers = columns.map((c) => c.header);
   }
 
@@ -140,12 +143,13 @@ export class TableWriter {
   private writeRow(): void {
     if (this.opts.inWindow && !this.opts.inWindow()) return;
     const cols = this.columns;
-    let row = '';
+    // One join into a flat string: appending would make a cons string per delimiter and value.
+    const cells = this.cells;
     for (let i = 0; i < cols.length; i++) {
-      if (i > 0) row += this.delimiter;
-      row += this.padding[i]! + this.formatters[i]!(cols[i]!.read());
+      const text = this.formatters[i]!(cols[i]!.read());
+      cells[i] = this.padding[i]!.length === 0 ? text : this.padding[i]! + text;
     }
     this.rows++;
-    this.opts.write(row + this.newline);
+    this.opts.write(cells.join(this.delimiter) + this.newline);
   }
 }
