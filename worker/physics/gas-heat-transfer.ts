@@ -40,13 +40,32 @@ export const GNIELINSKI_EXPONENT = 2 / 3;
  * diameter d and length l, with the gas properties `he`.
  */
 export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): number {
-  let r = re;
+  ALPHA_IO[0] = re;
+  ALPHA_IO[1] = d;
+  ALPHA_IO[2] = l;
+  gasWallAlphaStored(he, log, source, quirks);
+  return ALPHA_IO[0]!;
+}
+
+/**
+ * Re, d and l in, α out (ALPHA_IO[0]): gasWallAlpha is small enough for V8 to inline and the
+ * body is not, so no double crosses the body's call (each would be boxed).
+ */
+const ALPHA_IO = new Float64Array(3);
+
+function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): void {
+  const d = ALPHA_IO[1]!;
+  const l = ALPHA_IO[2]!;
+  let r = ALPHA_IO[0]!;
   const pr = (CP_HELIUM * he.eta) / he.lambda;
   if (r > RE_MAX) {
     log.info('Re number exceeding upper limit', source);
     r = RE_MAX;
   } else if (r < RE_TURBULENT) {
-    if (!quirks.laminarNoHeatTransfer) return (laminarNusselt(Math.max(r, 0), pr, d, l) * he.lambda) / d;
+    if (!quirks.laminarNoHeatTransfer) {
+      ALPHA_IO[0] = (laminarNusselt(Math.max(r, 0), pr, d, l) * he.lambda) / d;
+      return;
+    }
     r = RE_NO_HEAT_TRANSFER;
   }
   const exponent = quirks.nusseltIntegerExponent ? NUSSELT_EXPONENT : GNIELINSKI_EXPONENT;
@@ -67,7 +86,7 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
   io[1] = exponent;
   det.powStored();
   const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + io[0]!);
-  return (nu * he.lambda) / d;
+  ALPHA_IO[0] = (nu * he.lambda) / d;
 }
 
 /**
@@ -88,4 +107,18 @@ function laminarNusselt(re: number, pr: number, d: number, l: number): number {
 export function heatToGas(alphaArea: number, tWall: number, tGas: number, mdot: number): number {
   const c = mdot * CP_HELIUM;
   return c > 0 ? c * (tWall - tGas) * -det.expm1(-alphaArea / c) : 0;
+}
+
+/**
+ * The gas marched through wall segments in flow order: q[j] = heatToGas(αA, walls[j], t, ṁ), then
+ * t + q[j]/(ṁ·cp) enters the next one. Returns the outlet temperature. One call a march, not one
+ * a segment: a call that V8 does not inline boxes every double it passes.
+ */
+export function marchWallHeat(alphaArea: number, walls: ArrayLike<number>, q: number[], tIn: number, mdot: number): number {
+  let t = tIn;
+  for (let j = 0; j < walls.length; j++) {
+    q[j] = heatToGas(alphaArea, walls[j]!, t, mdot);
+    t = t + q[j]! / (mdot * CP_HELIUM);
+  }
+  return t;
 }

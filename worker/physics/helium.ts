@@ -67,6 +67,17 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   const r = out ?? heliumState();
   r.pPa = pPa;
   r.tK = tK;
+  heliumAtState(r);
+  return r;
+}
+
+/**
+ * The properties at r.pPa, r.tK into r. The state comes in the object: helium() above is small
+ * enough for V8 to inline, and this body is not, so no double crosses its call (each would be boxed).
+ */
+function heliumAtState(r: HeliumState): void {
+  const pPa = r.pPa;
+  const tK = r.tK;
   const pBar = pPa / 1e5;
 
   // det-math's bodies through its IO array: this function is too large for V8 to inline the
@@ -142,5 +153,4 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   r.lambda = lambda0 + (0.121 * (io[0]! - 1)) / LAMBDA_EXCESS_DIVISOR;
 
   r.nue = r.eta / r.rho;
-  return r;
 }

@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
 import { CP_HELIUM, helium } from '../../physics/helium.js';
-import { gasWallAlpha, heatToGas } from '../../physics/gas-heat-transfer.js';
+import { gasWallAlpha, marchWallHeat } from '../../physics/gas-heat-transfer.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 import * as det from '../../physics/det-math.js';
 
@@ -94,21 +94,32 @@ export class PipeT1 extends defineModel(
     this.massPElem = (this.specificMass * this.length) / SEGMENTS;
   }
 
+  /**
+   * The wall-to-gas heat flows qHFlow from tstatin on, leaving tstatin at the outlet. Under
+   * `quirks.laminarNoHeatTransfer` OSK 3.7's linear αA·ΔT/10 per segment (with its π: the
+   * iteration's is Math.PI, the time step's 3.1415 under `quirks.truncatedPi`).
+   */
+  private march(pi: number): void {
+    if (!this.ctx.quirks.laminarNoHeatTransfer) {
+      this.tstatin = marchWallHeat((this.alfa * Math.PI * this.innerDiameter * this.length) / SEGMENTS, this.temperatures, this.qHFlow, this.tstatin, this.mfin);
+      return;
+    }
+    for (let j = 0; j < SEGMENTS; j++) {
+      const q = (this.alfa * pi * this.innerDiameter * this.length * (this.temperatures[j]! - this.tstatin)) / 10;
+      this.qHFlow[j] = q;
+      this.tstatin = this.tstatin + q / (this.mfin * CP_HELIUM);
+    }
+  }
+
 
   override timeStep(_time: number, dt: number): number {
     this.readInlet();
     if (this.mfin <= MIN_FLOW) return STEP_OK;
     const wallHeat = this.specificHeatCapacity;
     // OSK 3.7 behaviour, kept in both profiles: the march starts from tstatin as the last iteration left it (the outlet
-    // temperature), not from tin.
-    for (let j = 0; j < SEGMENTS; j++) {
-      const q = this.ctx.quirks.laminarNoHeatTransfer
-        ? (this.alfa * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * this.innerDiameter * this.length * (this.temperatures[j]! - this.tstatin)) / 10
-        : heatToGas((this.alfa * Math.PI * this.innerDiameter * this.length) / SEGMENTS, this.temperatures[j]!, this.tstatin, this.mfin);
-      this.qHFlow[j] = q;
-      this.tstatin = this.tstatin + q / (this.mfin * CP_HELIUM);
-      this.temperatures[j] = this.temperatures[j]! - (q * dt) / (this.massPElem * wallHeat);
-    }
+    // temperature), not from tin. A segment's wall changes only after its own heat flow: the march comes first.
+    this.march(this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI);
+    for (let j = 0; j < SEGMENTS; j++) this.temperatures[j] = this.temperatures[j]! - (this.qHFlow[j]! * dt) / (this.massPElem * wallHeat);
     return STEP_OK;
   }
 
@@ -133,13 +144,7 @@ export class PipeT1 extends defineModel(
 
     this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
     this.tstatin = this.tin;
-    for (let j = 0; j < SEGMENTS; j++) {
-      const q = this.ctx.quirks.laminarNoHeatTransfer
-        ? (this.alfa * Math.PI * d * this.length * (this.temperatures[j]! - this.tstatin)) / 10
-        : heatToGas((this.alfa * Math.PI * d * this.length) / SEGMENTS, this.temperatures[j]!, this.tstatin, this.mfin);
-      this.qHFlow[j] = q;
-      this.tstatin = this.tstatin + q / (this.mfin * CP_HELIUM);
-    }
+    this.march(Math.PI);
     this.tout = this.tstatin;
     if (this.tout - this.tin > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
     this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
