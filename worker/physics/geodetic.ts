@@ -24,16 +24,23 @@ export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] 
   const b = a * Math.sqrt(1.0 - eSq);
   const ePrimeSq = (a * a - b * b) / (b * b);
   const p = Math.sqrt(x * x + y * y);
-  const theta = det.atan((z * a) / (p * b));
-  const sinTheta = det.sin(theta);
-  const cosTheta = det.cos(theta);
+  const sc = SIN_COS;
+  sc[0] = det.atan((z * a) / (p * b));
+  det.sincos(sc);
+  const sinTheta = sc[0]!;
+  const cosTheta = sc[1]!;
   const lat = det.atan(
     (z + ePrimeSq * b * (sinTheta * sinTheta * sinTheta)) / (p - eSq * a * (cosTheta * cosTheta * cosTheta)),
   );
-  const sinLat = det.sin(lat);
+  sc[0] = lat;
+  det.sincos(sc);
+  const sinLat = sc[0]!;
   const n = a / Math.sqrt(1.0 - eSq * (sinLat * sinLat));
   out[0] = lat;
   out[1] = det.atan2(y, x);
-  out[2] = p / det.cos(lat) - n;
+  out[2] = p / sc[1]! - n;
   return out;
 }
+
+/** sin and cos of one angle from one argument reduction (det.sincos), with no double crossing a call. */
+const SIN_COS = new Float64Array(2);

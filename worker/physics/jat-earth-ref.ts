@@ -86,10 +86,16 @@ export class JatTime {
   }
 }
 
+/** An angle in, its sine and cosine out (det.sincos: one argument reduction, no double crossing a call). */
+const SIN_COS = new Float64Array(2);
+
 /** JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3). */
 function rotationInto(axis: 1 | 2 | 3, angle: number, r: Mat3): Mat3 {
-  const c = det.cos(angle);
-  const s = det.sin(angle);
+  const sc = SIN_COS;
+  sc[0] = angle;
+  det.sincos(sc);
+  const s = sc[0]!;
+  const c = sc[1]!;
   const ms = -1.0 * s;
   const [r0, r1, r2] = r;
   if (axis === 1) {
@@ -234,8 +240,6 @@ const NUTATION_ROWS: readonly (readonly number[])[] = [
 const NUTATION_WIDTH = 9;
 /** The series flat, for a loop without per-row array loads. */
 const NUTATION_TERMS = Float64Array.from(NUTATION_ROWS.flat());
-/** One nutation argument in, its sine and cosine out (det.sincos). */
-const SIN_COS = new Float64Array(2);
 
 /** The times a JatEarthRef needs (a JatTime qualifies). */
 export interface JatEpoch {

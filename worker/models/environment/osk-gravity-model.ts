@@ -119,10 +119,16 @@ export class OSKGravityModel extends defineModel({
   }
 }
 
+/** sin and cos of one angle from one argument reduction (det.sincos), with no double crossing a call. */
+const SIN_COS = new Float64Array(2);
+
 /** R3(angle)·m into out: the Earth-fixed frame turned further by `angle` about its z axis. */
 function turnedAboutZ(m: Mat3, angle: number, out: Mat3): Mat3 {
-  const c = det.cos(angle);
-  const s = det.sin(angle);
+  const sc = SIN_COS;
+  sc[0] = angle;
+  det.sincos(sc);
+  const s = sc[0]!;
+  const c = sc[1]!;
   for (let j = 0; j < 3; j++) {
     const x = m[0]![j]!;
     const y = m[1]![j]!;
