@@ -48,12 +48,13 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
 }
 
 /**
- * Re, d and l in, α out (ALPHA_IO[0]): gasWallAlpha is small enough for V8 to inline and the
- * body is not, so no double crosses the body's call (each would be boxed).
+ * Re, d and l in, α out (ALPHA_IO[0]). gasWallAlpha is small enough for V8 to inline and the body
+ * is not, so no double crosses the body's call (each would be boxed); hot callers write ALPHA_IO
+ * and call the body themselves, which holds even where V8 chose not to inline the wrapper.
  */
-const ALPHA_IO = new Float64Array(3);
+export const ALPHA_IO = new Float64Array(3);
 
-function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): void {
+export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): void {
   const d = ALPHA_IO[1]!;
   const l = ALPHA_IO[2]!;
   let r = ALPHA_IO[0]!;
@@ -109,16 +110,34 @@ export function heatToGas(alphaArea: number, tWall: number, tGas: number, mdot: 
   return c > 0 ? c * (tWall - tGas) * -det.expm1(-alphaArea / c) : 0;
 }
 
+/** What marchWallHeat reads and writes of a gas line with wall segments. */
+export interface WallMarch {
+  readonly alfa: number;
+  readonly innerDiameter: number;
+  readonly length: number;
+  readonly mfin: number;
+  /** Wall temperature of each segment [K], in flow order. */
+  readonly temperatures: ArrayLike<number>;
+  /** Out: the heat flow into the gas of each segment [W]. */
+  readonly qHFlow: number[];
+  /** In: the gas temperature entering the first segment; out: leaving the last [K]. */
+  tstatin: number;
+}
+
 /**
- * The gas marched through wall segments in flow order: q[j] = heatToGas(αA, walls[j], t, ṁ), then
- * t + q[j]/(ṁ·cp) enters the next one. Returns the outlet temperature. One call a march, not one
- * a segment: a call that V8 does not inline boxes every double it passes.
+ * The gas marched through the wall segments in flow order: q[j] = heatToGas(αA/n, walls[j], t, ṁ),
+ * then t + q[j]/(ṁ·cp) enters the next one. It takes the line itself: no double crosses the call
+ * (a call that V8 does not inline boxes each one).
  */
-export function marchWallHeat(alphaArea: number, walls: ArrayLike<number>, q: number[], tIn: number, mdot: number): number {
-  let t = tIn;
+export function marchWallHeat(line: WallMarch): void {
+  const walls = line.temperatures;
+  const q = line.qHFlow;
+  const mdot = line.mfin;
+  const alphaArea = (line.alfa * Math.PI * line.innerDiameter * line.length) / walls.length;
+  let t = line.tstatin;
   for (let j = 0; j < walls.length; j++) {
     q[j] = heatToGas(alphaArea, walls[j]!, t, mdot);
     t = t + q[j]! / (mdot * CP_HELIUM);
   }
-  return t;
+  line.tstatin = t;
 }

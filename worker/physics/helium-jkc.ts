@@ -57,12 +57,13 @@ export function jouleKelvinCoefficient(pBar: number, tK: number, log?: SimLog): 
 }
 
 /**
- * p [bar] and T [K] in, the coefficient out (JKC_IO[0]): the wrapper above is small enough for V8
- * to inline, so that no double crosses the call of the body (which would box each one).
+ * p [bar] and T [K] in, the coefficient out (JKC_IO[0]). The wrapper above is small enough for V8
+ * to inline, so that no double crosses the call of the body (which would box each one); hot callers
+ * write JKC_IO and call the body themselves, which holds even where V8 chose not to inline it.
  */
-const JKC_IO = new Float64Array(2);
+export const JKC_IO = new Float64Array(2);
 
-function jouleKelvinStored(log: SimLog | undefined): void {
+export function jouleKelvinStored(log: SimLog | undefined): void {
   const pBar = JKC_IO[0]!;
   const tK = JKC_IO[1]!;
   const node = javaInt(pBar / NODE_STEP_BAR + 1);

@@ -21,14 +21,19 @@ export interface HeliumProps {
   lambda: number;
 }
 
-/** A reusable result that remembers its inputs: models often ask again for the same state. */
+/**
+ * A reusable result that remembers its inputs: models often ask again for the same state. The
+ * caller sets pPa and tK and calls updateHelium; atPa and atK are the state the properties hold.
+ */
 export interface HeliumState extends HeliumProps {
   pPa: number;
   tK: number;
+  atPa: number;
+  atK: number;
 }
 
 export function heliumState(): HeliumState {
-  return { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0, pPa: NaN, tK: NaN };
+  return { eta: 0, nue: 0, z: 0, rho: 0, lambda: 0, pPa: NaN, tK: NaN, atPa: NaN, atK: NaN };
 }
 
 /** Specific gas constant of helium used throughout OSK [J/(kg·K)]. */
@@ -63,18 +68,26 @@ function signOf(x: number): number {
 
 /** Helium properties at (p, T); with `out`, the result is written there (and reused if p, T repeat). */
 export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps {
-  if (out && out.pPa === pPa && out.tK === tK) return out;
   const r = out ?? heliumState();
   r.pPa = pPa;
   r.tK = tK;
-  heliumAtState(r);
+  updateHelium(r);
   return r;
 }
 
 /**
- * The properties at r.pPa, r.tK into r. The state comes in the object: helium() above is small
- * enough for V8 to inline, and this body is not, so no double crosses its call (each would be boxed).
+ * The properties at r.pPa, r.tK into r, unless r holds them already. The state comes in the
+ * object, so no double crosses the call (a call V8 does not inline boxes each one): hot callers
+ * set pPa and tK and call this rather than helium().
  */
+export function updateHelium(r: HeliumState): void {
+  if (r.atPa === r.pPa && r.atK === r.tK) return;
+  r.atPa = r.pPa;
+  r.atK = r.tK;
+  heliumAtState(r);
+}
+
+/** The properties at r.pPa, r.tK into r. */
 function heliumAtState(r: HeliumState): void {
   const pPa = r.pPa;
   const tK = r.tK;

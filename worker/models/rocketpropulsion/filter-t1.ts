@@ -3,8 +3,8 @@
  * with the housing, gas properties taken at mid-filter pressure.
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
-import { CP_HELIUM, helium } from '../../physics/helium.js';
-import { gasWallAlpha, heatToGas } from '../../physics/gas-heat-transfer.js';
+import { CP_HELIUM, updateHelium } from '../../physics/helium.js';
+import { ALPHA_IO, gasWallAlphaStored, heatToGas } from '../../physics/gas-heat-transfer.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
 /**
@@ -63,9 +63,16 @@ export class FilterT1 extends defineModel(
     if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
     const dp = (this.referencePressureLoss * this.mfin) / this.referenceMassFlow;
-    const he = helium(this.pin - dp / 2, this.tin, this.gas);
+    const he = this.gas;
+    he.pPa = this.pin - dp / 2;
+    he.tK = this.tin;
+    updateHelium(he);
     const v = (this.mfin * 4) / (d * d * Math.PI * he.rho);
-    this.alfa = gasWallAlpha((v * d) / he.nue, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
+    ALPHA_IO[0] = (v * d) / he.nue;
+    ALPHA_IO[1] = d;
+    ALPHA_IO[2] = this.length;
+    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
+    this.alfa = ALPHA_IO[0]!;
     this.qHFlow = this.housingHeat(this.tin);
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);

@@ -5,8 +5,8 @@
  */
 import type { MassOnBoard } from '../../physics/model-links.js';
 import { defineModel, manipulatable, readable, STEP_ERROR, STEP_OK } from '../../kernel/model.js';
-import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, heliumState } from '../../physics/helium.js';
-import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
+import { CP_HELIUM, CV_HELIUM, R_HELIUM, compressibilityFactor, helium, heliumState, updateHelium } from '../../physics/helium.js';
+import { JKC_IO, jouleKelvinStored } from '../../physics/helium-jkc.js';
 import { rejectsBoundaryDemand } from './gas-boundary.js';
 import * as det from '../../physics/det-math.js';
 
@@ -88,7 +88,10 @@ export class HPBottleT1 extends defineModel({
     const t0 = this.ttotal;
 
     // Enthalpy of the gas, taken at the 5 bar reference state via the Joule-Kelvin coefficient.
-    const jkc = jouleKelvinCoefficient(pBar, t0, this.ctx.log);
+    JKC_IO[0] = pBar;
+    JKC_IO[1] = t0;
+    jouleKelvinStored(this.ctx.log);
+    const jkc = JKC_IO[0]!;
     const tRef = t0 + -jkc * (pBar - ENTHALPY_REF_BAR);
     const h = enthalpy(tRef);
 
@@ -99,7 +102,10 @@ export class HPBottleT1 extends defineModel({
     this.mtotal = m - dm;
     this.updateRealGasPressure();
 
-    const he = helium(this.ptotal, this.ttotal, this.gas);
+    const he = this.gas;
+    he.pPa = this.ptotal;
+    he.tK = this.ttotal;
+    updateHelium(he);
     const tw = this.twall;
     const t = this.ttotal;
     const prandtl = (CP_HELIUM * he.eta) / he.lambda;

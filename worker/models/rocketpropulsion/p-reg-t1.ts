@@ -4,9 +4,9 @@
  * with the gas like one pipe segment.
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
-import { CP_HELIUM, helium } from '../../physics/helium.js';
-import { gasWallAlpha, heatToGas } from '../../physics/gas-heat-transfer.js';
-import { jouleKelvinCoefficient } from '../../physics/helium-jkc.js';
+import { CP_HELIUM, updateHelium } from '../../physics/helium.js';
+import { ALPHA_IO, gasWallAlphaStored, heatToGas } from '../../physics/gas-heat-transfer.js';
+import { JKC_IO, jouleKelvinStored } from '../../physics/helium-jkc.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
 /** The reference's value of π for the housing heat flow (`quirks.truncatedPi`). */
@@ -64,7 +64,10 @@ export class PRegT1 extends defineModel(
       return this.passThrough(fluid, open ? Math.min(c[0]! * 1e5, this.pin) : c[0]! * 1e5);
     }
     const pinBar = this.pin / 1e5;
-    const jkc = jouleKelvinCoefficient(pinBar, this.tin, this.ctx.log);
+    JKC_IO[0] = pinBar;
+    JKC_IO[1] = this.tin;
+    jouleKelvinStored(this.ctx.log);
+    const jkc = JKC_IO[0]!;
     // pow(p, 2), pow(p, 3): fdlibm's exact p·p, p·p·p (det-math.ts)
     const setBar = c[0]! + c[1]! * pinBar + c[2]! * (pinBar * pinBar) + c[3]! * (pinBar * pinBar * pinBar);
     // Below its set point a regulator is wide open: it passes the inlet pressure, it cannot raise it.
@@ -74,9 +77,16 @@ export class PRegT1 extends defineModel(
     this.tstatin = this.tout;
 
     const d = this.innerDiameter;
-    const he = helium(this.pout, this.tout, this.gas);
+    const he = this.gas;
+    he.pPa = this.pout;
+    he.tK = this.tout;
+    updateHelium(he);
     const v = (this.mfin * 4) / (d * d * Math.PI * he.rho);
-    this.alfa = gasWallAlpha((v * d) / he.nue, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
+    ALPHA_IO[0] = (v * d) / he.nue;
+    ALPHA_IO[1] = d;
+    ALPHA_IO[2] = this.length;
+    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
+    this.alfa = ALPHA_IO[0]!;
     this.qHFlow = this.housingHeat(this.tout);
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     this.tout = this.tout + dT;

@@ -4,8 +4,8 @@
  * or warms the wall segments with the heat flows.
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
-import { CP_HELIUM, helium } from '../../physics/helium.js';
-import { gasWallAlpha, marchWallHeat } from '../../physics/gas-heat-transfer.js';
+import { CP_HELIUM, updateHelium } from '../../physics/helium.js';
+import { ALPHA_IO, gasWallAlphaStored, marchWallHeat } from '../../physics/gas-heat-transfer.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 import * as det from '../../physics/det-math.js';
 
@@ -101,7 +101,7 @@ export class PipeT1 extends defineModel(
    */
   private march(pi: number): void {
     if (!this.ctx.quirks.laminarNoHeatTransfer) {
-      this.tstatin = marchWallHeat((this.alfa * Math.PI * this.innerDiameter * this.length) / SEGMENTS, this.temperatures, this.qHFlow, this.tstatin, this.mfin);
+      marchWallHeat(this);
       return;
     }
     for (let j = 0; j < SEGMENTS; j++) {
@@ -127,7 +127,10 @@ export class PipeT1 extends defineModel(
     const fluid = this.readInlet();
     if (this.mfin <= MIN_FLOW) return this.passThrough(fluid, this.pin);
     const d = this.innerDiameter;
-    const he = helium(this.pin, this.tin, this.gas);
+    const he = this.gas;
+    he.pPa = this.pin;
+    he.tK = this.tin;
+    updateHelium(he);
     const v = (4 * this.mfin) / (he.rho * (this.ctx.quirks.truncatedPi ? PI_PIPE : Math.PI) * (d * d));
     const re = (v * d) / he.nue;
     if (this.surfaceRoughness >= MAX_ROUGHNESS) this.surfaceRoughness = MAX_ROUGHNESS;
@@ -142,7 +145,11 @@ export class PipeT1 extends defineModel(
     const zeta = (FRICTION_IO[0]! * this.length) / d;
     this.pout = this.pin - (he.rho / 2) * (v * v) * zeta;
 
-    this.alfa = gasWallAlpha(re, he, d, this.length, this.ctx.log, this.name, this.ctx.quirks);
+    ALPHA_IO[0] = re;
+    ALPHA_IO[1] = d;
+    ALPHA_IO[2] = this.length;
+    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
+    this.alfa = ALPHA_IO[0]!;
     this.tstatin = this.tin;
     this.march(Math.PI);
     this.tout = this.tstatin;

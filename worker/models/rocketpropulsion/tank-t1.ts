@@ -14,7 +14,7 @@ import type { MassOnBoard } from '../../physics/model-links.js';
 import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_ERROR, STEP_OK, STEP_AGAIN } from '../../kernel/model.js';
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
-import { helium, heliumState, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
+import { heliumState, updateHelium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
 import { javaPowInt, javaPowSeries, javaPowers } from '../../physics/java-pow.js';
 import * as det from '../../physics/det-math.js';
 
@@ -664,7 +664,10 @@ export class TankT1 extends defineModel({
     const tLiq2 = tLiq * tLiq;
     let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * tLiq2;
     etaLiq = etaLiq - 3.234e-10 * tl[3]! + 1.966e-13 * tl[4]!;
-    const he = helium(pHe, tGas, this.heOx);
+    const he = this.heOx;
+    he.pPa = pHe;
+    he.tK = tGas;
+    updateHelium(he);
     let etaGas = he.eta * xHe * SQRT_M_HELIUM;
     etaGas = etaGas + etaVapour * xOx * SQRT_M_OXIDIZER;
     etaGas = etaGas / (xHe * SQRT_M_HELIUM + xOx * SQRT_M_OXIDIZER);
@@ -694,7 +697,10 @@ export class TankT1 extends defineModel({
   /** Fuel side: properties of the helium and of the liquid, then the heat flows. */
   private fuelHeatFlows(t: CompartmentTerms, y: ArrayLike<number>): void {
     const tLiq = y[FU.liqT]!;
-    const he = helium(y[FU.p]!, y[FU.gasT]!, this.heFu);
+    const he = this.heFu;
+    he.pPa = y[FU.p]!;
+    he.tK = y[FU.gasT]!;
+    updateHelium(he);
     const tLiq2 = tLiq * tLiq;
     const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * tLiq2;
     let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * tLiq2;
