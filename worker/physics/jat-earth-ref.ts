@@ -62,10 +62,12 @@ export function utcToTt(mjdUtc: number, jatTable = true): number {
 export class JatTime {
   sim_time = 0;
   UT1_UTC = 0;
-  MJD_UTC_START: number;
-  MJD_UTC: number;
-  MJD_TT: number;
-  MJD_UT1: number;
+  // Initialised to numbers: a field declared without one starts as undefined, and V8 then keeps
+  // it tagged, allocating a new heap number at every store (update() runs every step).
+  MJD_UTC_START = 0;
+  MJD_UTC = 0;
+  MJD_TT = 0;
+  MJD_UT1 = 0;
 
   /** `jatLeapTable`: JAT's table that ends in 1999 (OSK 3.7), else the full one. */
   constructor(
