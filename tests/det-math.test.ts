@@ -3,7 +3,8 @@
  * ports, which they must reproduce bit for bit (every table depends on it, in both profiles):
  * random inputs over the ranges the kernel uses, random bit patterns over all doubles, and the
  * edge cases (±0, subnormals, ±∞, NaN, reduction boundaries, pow's special operands). Any NaN
- * counts as equal to any NaN (no table shows a payload). ~4.5 M comparisons, ~2 s.
+ * counts as equal to any NaN (no table shows a payload). pow is checked both whole and through
+ * powFromBase's stored base. ~6 M comparisons, ~4 s.
  */
 import stdlibCos from '@stdlib/math-base-special-cos';
 import stdlibExp from '@stdlib/math-base-special-exp';
@@ -179,10 +180,20 @@ describe('det-math is stdlib bit for bit', () => {
     const next = generator(5);
     const randomY = uniform(-40, 40);
     let mismatch: string | undefined;
+    // pow and powFromBase, its base set once per x (and kept over several exponents)
+    const base = det.newPowBase();
     const check = (x: number, y: number): void => {
-      const a = det.pow(x, y);
       const b = referencePow(x, y);
+      const a = det.pow(x, y);
+      if (!Object.is(base[0], x)) {
+        base[0] = x;
+        det.setPowBase(base);
+      }
+      det.IO[1] = y;
+      det.powFromBase(base);
+      const c = det.IO[0]!;
       if (!mismatch && !sameBits(a, b)) mismatch = `pow(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(a)}, stdlib ${hex(b)}`;
+      if (!mismatch && !sameBits(c, b)) mismatch = `powFromBase(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(c)}, stdlib ${hex(b)}`;
     };
     for (const x of xs) {
       for (const y of ys) check(x, y);
@@ -192,6 +203,21 @@ describe('det-math is stdlib bit for bit', () => {
     for (let k = 0; k < 300_000; k++) check(positiveBits(next), uniform(-1100, 1100)(next)); // over- and underflow
     for (let k = 0; k < 300_000; k++) check(anyBits(next), anyBits(next));
     for (let k = 0; k < 200_000; k++) check(uniform(0, 1e6)(next), uniform(-5, 5)(next));
+    // where the reduction of x changes (significand bits 0x3988e, 0xbb67a), x near 2^1024 (its
+    // scale 2^-1024 is subnormal), and y·log2(x) near the range's ends (±1022, −1074), the
+    // result's exponent boundary 2^-1022, and half-integers (where m, the result's exponent, steps)
+    const nearBoundaryX: Source = (next) => {
+      const high = [0x3988e, 0x3988f, 0xbb679, 0xbb67a, 0xfffff, 0][next() % 6]! | (((next() % 2046) + 1) << 20);
+      return fromBits(high, next());
+    };
+    const targets = [1022, -1022, 1021.5, -1021.5, -1022.5, 1023.5, -1074, -1075, 0.5, -0.5, 1.5, -1.5, 700.5, -700.5];
+    for (let k = 0; k < 300_000; k++) {
+      const x = k & 1 ? nearBoundaryX(next) : positiveBits(next);
+      const target = k & 2 ? targets[next() % targets.length]! : Math.round(uniform(-1030, 1030)(next)) + 0.5;
+      check(x, (target / Math.log2(x)) * (1 + uniform(-4e-15, 4e-15)(next)));
+      check(x, randomY(next));
+    }
+    for (let k = 0; k < 20_000; k++) check(fromBits(0x7fe00000 | (next() & 0xfffff), next()), uniform(-1, 1)(next)); // x ≥ 2^1023
     expect(mismatch).toBeUndefined();
   });
 });

@@ -444,33 +444,52 @@ const POW_LN2 = 6.93147180559945309417e-1;
 const POW_LN2_HI = 6.93147182464599609375e-1;
 const POW_LN2_LO = -1.90465429995776804525e-9;
 
+/** 2^k for k = −1024…1023 at POW2[k + 1024] (halving is exact down to the subnormals). */
+const POW2 = new Float64Array(2048);
+POW2[1024] = 1;
+for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
+for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
+
 /**
- * x^y for finite normal x > 0, x ≠ 1 and |y| < 2^31 (fdlibm __ieee754_pow's general case): log2(x)
- * in extra precision as t1 + t2, y·log2(x) as hp + lp, then 2^(hp+lp). Anything it cannot finish
- * exactly as stdlib does (overflow, underflow, a subnormal result) goes to stdlib.
+ * Whether pow(x = base[0], y = IO[1]) takes fdlibm __ieee754_pow's general case, past powShortcut:
+ * x finite, normal, positive and not 1 (its high word in [0x00100000, 0x7ff00000)), and |y| below
+ * 2^31·(1 + 2^-20) (its high word at most 0x41e00000). Arrays, not doubles, cross these calls,
+ * should V8 not inline them.
  */
-function powPositive(): void {
-  const x = IO[0]!;
-  const y = IO[1]!;
+function isGeneralBase(base: Float64Array): boolean {
+  const x = base[0]!;
+  return x >= 2.2250738585072014e-308 && x < Infinity && x !== 1;
+}
+function isGeneral(base: Float64Array): boolean {
+  return isGeneralBase(base) && Math.abs(IO[1]!) < 2147485696;
+}
+
+/**
+ * base[1] + base[2] = log2(base[0]) in extra precision (fdlibm's t1 + t2), for a base in the
+ * general case (isGeneralBase): n + log2(ax) with ax = x·2^-n scaled to near 1 or 1.5.
+ */
+function log2Base(base: Float64Array): void {
+  const x = base[0]!;
   const ahx = highWord(x);
-  // log2(x) = n + log2(ax), ax in [1, 2) scaled to near 1 or 1.5
   let n = (ahx >> 20) - 1023;
   const j = ahx & 0xfffff;
-  let hax = j | 0x3ff00000;
   let k = 0;
+  // ax's top 21 bits with the last one cleared, as fdlibm builds them into ht below
+  let axHigh = 1 + (j & ~1) * 2 ** -20;
   if (j <= 0x3988e) k = 0;
   else if (j < 0xbb67a) k = 1;
   else {
     n += 1;
-    hax -= 0x00100000;
+    axHigh *= 0.5;
   }
-  const ax = withHighWord(x, hax);
+  // fdlibm sets ax's high word: an exact scaling by a power of two (x is normal)
+  const ax = x * POW2[1024 - n]!;
   const bp = k === 0 ? 1 : 1.5;
   let u = ax - bp;
   let v = 1 / (ax + bp);
   const ss = u * v;
   const hs = withZeroLowWord(ss);
-  let ht = fromWords(((hax >> 1) | 0x20000000) + 0x00080000 + (k << 18), 0);
+  let ht = axHigh + bp;
   let lt = ax - (ht - bp);
   const ls = v * (u - hs * ht - hs * lt);
   let s2 = ss * ss;
@@ -493,30 +512,37 @@ function powPositive(): void {
   const lz = CP_LO * hpl + lpl * CP + (k === 0 ? 0 : DP_LO);
   const dp = k === 0 ? 0 : DP_HI;
   const t1 = withZeroLowWord(hz + lz + dp + n);
-  const t2 = lz - (t1 - n - dp - hz);
+  base[1] = t1;
+  base[2] = lz - (t1 - n - dp - hz);
+}
 
-  // y·log2(x) = hp + lp
+/**
+ * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case: y·log2(x) as
+ * hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
+ */
+function exp2Base(base: Float64Array): void {
+  const y = IO[1]!;
+  const t1 = base[1]!;
   const y1 = withZeroLowWord(y);
-  const lp = (y - y1) * t1 + y * t2;
+  const lp = (y - y1) * t1 + y * base[2]!;
   let hp = y1 * t1;
   const z0 = lp + hp;
   const jz = highWord(z0);
-  if ((jz & 0x7fffffff) >= 0x408ff000) {
-    IO[0] = fdlibmPow(x, y); // |y·log2 x| ≥ 1023: near or past the range
+  const iz = jz & 0x7fffffff;
+  if (iz >= 0x408ff000) {
+    IO[0] = fdlibmPow(base[0]!, y); // near or past overflow and underflow
     return;
   }
 
   // 2^(hp+lp) = 2^m · 2^(frac)
-  const iz = jz & 0x7fffffff;
   let m = 0;
   if (iz > 0x3fe00000) {
-    // |z| > 0.5: split off the nearest integer m
-    let nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
+    // |z| > 0.5: split off the nearest integer m (fdlibm builds it as a double from words)
+    const nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
     const kk = ((nn & 0x7fffffff) >> 20) - 1023;
-    const t = fromWords(nn & ~(0xfffff >> kk), 0);
-    nn = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
-    m = jz < 0 ? -nn : nn;
-    hp -= t;
+    m = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
+    if (jz < 0) m = -m;
+    hp -= m;
   }
   const t = withZeroLowWord(lp + hp);
   const uu = t * POW_LN2_HI;
@@ -533,8 +559,30 @@ function powPositive(): void {
             tt * (0.00006613756321437934 + tt * (-0.0000016533902205465252 + tt * 4.1381367970572385e-8))));
   const rr = (z * tz) / (tz - 2) - (w + z * w);
   z = 1 - (rr - z);
-  const hr = (highWord(z) + (m << 20)) | 0;
-  IO[0] = hr >> 20 <= 0 ? fdlibmPow(x, y) : withHighWord(z, hr); // a subnormal result: stdlib's ldexp rounds it
+  // z·2^m: fdlibm adds m to z's exponent, or for a subnormal result rounds once in ldexp, as a
+  // multiplication by 2^m does (|m| < 1022: 2^m is normal)
+  IO[0] = z * POW2[1024 + m]!;
+}
+
+/**
+ * fdlibm's exact shortcuts for y (they come first, for every x) and ECMAScript's special values
+ * (NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN, where C and stdlib differ): IO[0] = IO[0]^IO[1] and true,
+ * or false with IO untouched.
+ */
+function powShortcut(): boolean {
+  const x = IO[0]!;
+  const y = IO[1]!;
+  if (y === 0) IO[0] = 1;
+  else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
+  else if (y === 1) IO[0] = x;
+  else if (y === 2) IO[0] = x * x;
+  else if (y === -1) IO[0] = 1 / x;
+  else if (y === 0.5) IO[0] = Math.sqrt(x);
+  else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
+  else if (y === 3) IO[0] = x * x * x;
+  else if (y === 4) IO[0] = x * x * (x * x);
+  else return false;
+  return true;
 }
 
 /** x^y with ECMAScript's special values: NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN (C and stdlib differ there). */
@@ -545,20 +593,36 @@ export function pow(x: number, y: number): number {
   return IO[0]!;
 }
 
+const POW_BASE = new Float64Array(3);
+
+/** IO[0] = IO[0]^IO[1], as pow. */
 export function powStored(): void {
-  const x = IO[0]!;
-  const y = IO[1]!;
-  const ahx = highWord(x);
-  // fdlibm's own exact shortcuts come first, for every x
-  if (y === 0) IO[0] = 1;
-  else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
-  else if (y === 1) IO[0] = x;
-  else if (y === 2) IO[0] = x * x;
-  else if (y === -1) IO[0] = 1 / x;
-  else if (y === 0.5) IO[0] = Math.sqrt(x);
-  else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
-  else if (y === 3) IO[0] = x * x * x;
-  else if (y === 4) IO[0] = x * x * (x * x);
-  else if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000) powPositive();
-  else IO[0] = fdlibmPow(x, y); // x ≤ 0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
+  if (powShortcut()) return;
+  POW_BASE[0] = IO[0]!;
+  if (isGeneral(POW_BASE)) {
+    log2Base(POW_BASE);
+    exp2Base(POW_BASE);
+  } else IO[0] = fdlibmPow(POW_BASE[0]!, IO[1]!); // x ≤ 0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
+}
+
+/**
+ * A base for several pows: `base[0] = x; setPowBase(base);` once, then `IO[1] = y;
+ * powFromBase(base);` leaves pow(x, y) in IO[0], the same bits, for any y: fdlibm's log2(x) is
+ * a function of x alone, so the shared part is computed once.
+ */
+export function newPowBase(): Float64Array {
+  return new Float64Array(3);
+}
+
+/** Prepares base (its x in base[0]) for powFromBase. */
+export function setPowBase(base: Float64Array): void {
+  if (isGeneralBase(base)) log2Base(base);
+}
+
+/** IO[0] = base[0]^IO[1], as pow, with setPowBase's log2 of the base. */
+export function powFromBase(base: Float64Array): void {
+  IO[0] = base[0]!;
+  if (powShortcut()) return;
+  if (isGeneral(base)) exp2Base(base);
+  else IO[0] = fdlibmPow(base[0]!, IO[1]!);
 }

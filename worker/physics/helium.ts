@@ -45,6 +45,9 @@ const GAMMA = 323.4165875;
 /** Constant subexpressions of HELIUM, computed once (the same doubles the formula yields). */
 const FQ0_BASE = 1.22 * det.pow(LR, 0.15);
 const LAMBDA_EXCESS_DIVISOR = GAMMA * det.pow(0.301, 5);
+/** The bases of helium()'s pows: tred's log2 is shared by four exponents, pred's by three. */
+const TRED = det.newPowBase();
+const PRED = det.newPowBase();
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
@@ -76,9 +79,10 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   // Zero-pressure viscosity.
   const pred = pBar / 2.27;
   const tred = tK / 5.19;
-  io[0] = tred;
+  TRED[0] = tred;
+  det.setPowBase(TRED);
   io[1] = 0.618;
-  det.powStored();
+  det.powFromBase(TRED);
   const tred0618 = io[0]!;
   io[0] = -0.449 * tred;
   det.expStored();
@@ -92,38 +96,34 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
-  io[0] = tred;
   io[1] = -0.3286;
-  det.powStored();
+  det.powFromBase(TRED);
   io[0] = 5.1726 * io[0]!;
   det.expStored();
   const a = (0.001245 * io[0]!) / tred;
   const b = a * (1.6553 * tred - 1.2723);
   const c = 0.4489 / tred;
-  io[0] = tred;
   io[1] = -7.6351;
-  det.powStored();
+  det.powFromBase(TRED);
   io[0] = 2.231 * io[0]!;
   det.expStored();
   const d = (1.7368 * io[0]!) / tred;
   const e = 1.3088;
-  io[0] = tred;
   io[1] = 0.4489;
-  det.powStored();
+  det.powFromBase(TRED);
   io[0] = -0.1853 * io[0]!;
   det.expStored();
   const f = 0.9425 * io[0]!;
-  io[0] = pred;
+  PRED[0] = pred;
+  det.setPowBase(PRED);
   io[1] = e;
-  det.powStored();
+  det.powFromBase(PRED);
   const predE = io[0]!;
-  io[0] = pred;
   io[1] = f;
-  det.powStored();
+  det.powFromBase(PRED);
   const predF = io[0]!;
-  io[0] = pred;
   io[1] = d;
-  det.powStored();
+  det.powFromBase(PRED);
   const xi = xi0 * (1 + (a * predE) / (b * predF + 1 / (1 + c * io[0]!)));
   io[0] = xi / xi0;
   det.logStored();
