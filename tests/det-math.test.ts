@@ -218,6 +218,7 @@ describe('det-math is stdlib bit for bit', () => {
       check(x, randomY(next));
     }
     for (let k = 0; k < 20_000; k++) check(fromBits(0x7fe00000 | (next() & 0xfffff), next()), uniform(-1, 1)(next)); // x ≥ 2^1023
+    for (let k = -1100; k <= 1100; k++) for (const x of [2, 2 + 2 ** -51, 1.9999999999999998, 4, 0.5]) check(x, k); // pow's powers of two
     expect(mismatch).toBeUndefined();
   });
 });
