@@ -600,7 +600,7 @@ export function powStored(): void {
   if (powShortcut()) return;
   const y = IO[1]!;
   if (IO[0] === 2 && y >= -1024 && y <= 1023 && Math.trunc(y) === y) {
-    IO[0] = POW2[1024 + y]!; // 2^k, exact in fdlibm too (the Java powers' scale factors)
+    IO[0] = POW2[(1024 + y) | 0]!; // 2^k, exact in fdlibm too (the Java powers' scale factors)
     return;
   }
   POW_BASE[0] = IO[0]!;
