@@ -451,17 +451,13 @@ for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
 for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
 
 /**
- * Whether pow(x = base[0], y = IO[1]) takes fdlibm __ieee754_pow's general case, past powShortcut:
- * x finite, normal, positive and not 1 (its high word in [0x00100000, 0x7ff00000)), and |y| below
- * 2^31·(1 + 2^-20) (its high word at most 0x41e00000). Arrays, not doubles, cross these calls,
- * should V8 not inline them.
+ * Whether x = base[0] is a base of fdlibm __ieee754_pow's general case: finite, normal, positive
+ * and not 1 (its high word in [0x00100000, 0x7ff00000)). An array, not a double, crosses the
+ * call, should V8 not inline it.
  */
 function isGeneralBase(base: Float64Array): boolean {
   const x = base[0]!;
   return x >= 2.2250738585072014e-308 && x < Infinity && x !== 1;
-}
-function isGeneral(base: Float64Array): boolean {
-  return isGeneralBase(base) && Math.abs(IO[1]!) < 2147485696;
 }
 
 /**
@@ -517,7 +513,7 @@ function log2Base(base: Float64Array): void {
 }
 
 /**
- * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case: y·log2(x) as
+ * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial): y·log2(x) as
  * hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
  */
 function exp2Base(base: Float64Array): void {
@@ -565,12 +561,13 @@ function exp2Base(base: Float64Array): void {
 }
 
 /**
- * fdlibm's exact shortcuts for y (they come first, for every x) and ECMAScript's special values
- * (NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN, where C and stdlib differ): IO[0] = IO[0]^IO[1] and true,
- * or false with IO untouched.
+ * IO[0] = x^y for x = base[0], y = IO[1] and true, unless fdlibm takes its general case (false):
+ * fdlibm's exact shortcuts for y come first, for every x; then ECMAScript's special values (NaN^0
+ * = 1, 1^NaN and (−1)^±∞ = NaN, where C and stdlib differ); stdlib for x ≤ 0, 1, subnormal or ∞,
+ * and for |y| ≥ 2^31·(1 + 2^-20) (y's high word above 0x41e00000).
  */
-function powShortcut(): boolean {
-  const x = IO[0]!;
+function powSpecial(base: Float64Array): boolean {
+  const x = base[0]!;
   const y = IO[1]!;
   if (y === 0) IO[0] = 1;
   else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
@@ -581,7 +578,8 @@ function powShortcut(): boolean {
   else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
   else if (y === 3) IO[0] = x * x * x;
   else if (y === 4) IO[0] = x * x * (x * x);
-  else return false;
+  else if (isGeneralBase(base) && Math.abs(y) < 2147485696) return false;
+  else IO[0] = fdlibmPow(x, y);
   return true;
 }
 
@@ -597,17 +595,15 @@ const POW_BASE = new Float64Array(3);
 
 /** IO[0] = IO[0]^IO[1], as pow. */
 export function powStored(): void {
-  if (powShortcut()) return;
+  POW_BASE[0] = IO[0]!;
+  if (powSpecial(POW_BASE)) return;
   const y = IO[1]!;
-  if (IO[0] === 2 && y >= -1024 && y <= 1023 && Math.trunc(y) === y) {
+  if (POW_BASE[0] === 2 && y >= -1024 && y <= 1023 && Math.trunc(y) === y) {
     IO[0] = POW2[(1024 + y) | 0]!; // 2^k, exact in fdlibm too (the Java powers' scale factors)
     return;
   }
-  POW_BASE[0] = IO[0]!;
-  if (isGeneral(POW_BASE)) {
-    log2Base(POW_BASE);
-    exp2Base(POW_BASE);
-  } else IO[0] = fdlibmPow(POW_BASE[0]!, IO[1]!); // x ≤ 0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
+  log2Base(POW_BASE);
+  exp2Base(POW_BASE);
 }
 
 /**
@@ -626,8 +622,5 @@ export function setPowBase(base: Float64Array): void {
 
 /** IO[0] = base[0]^IO[1], as pow, with setPowBase's log2 of the base. */
 export function powFromBase(base: Float64Array): void {
-  IO[0] = base[0]!;
-  if (powShortcut()) return;
-  if (isGeneral(base)) exp2Base(base);
-  else IO[0] = fdlibmPow(base[0]!, IO[1]!);
+  if (!powSpecial(base)) exp2Base(base);
 }
