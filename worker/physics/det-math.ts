@@ -37,21 +37,22 @@ function highWord(x: number): number {
   F64[0] = x;
   return U32[1]! | 0;
 }
-function fromWords(high: number, low: number): number {
-  U32[1] = high;
-  U32[0] = low;
-  return F64[0]!;
-}
-function withHighWord(x: number, high: number): number {
-  F64[0] = x;
-  U32[1] = high;
-  return F64[0]!;
-}
 function withZeroLowWord(x: number): number {
   F64[0] = x;
   U32[0] = 0;
   return F64[0]!;
 }
+
+/**
+ * 2^k for k = −1024…1023 at POW2[k + 1024] (halving is exact down to the subnormals). Where fdlibm
+ * sets the exponent field of a normal double, we multiply by one of them: the same bits (nothing
+ * rounds), without writing a word and reading the double back, which stalls store forwarding
+ * (~5 ns on the critical path each).
+ */
+const POW2 = new Float64Array(2048);
+POW2[1024] = 1;
+for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
+for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
 
 /**
  * Arguments into the out-of-line bodies below and results back out. The exported functions are
@@ -264,8 +265,9 @@ export function expStored(): void {
           (-0.0027777777777015593 +
             t * (0.00006613756321437934 + t * (-0.0000016533902205465252 + t * 4.1381367970572385e-8))));
   const y = 1 - (lo - (r * c) / (2 - c) - hi);
-  // y·2^k: |k| ≤ 1022 and y in (0.7, 1.5), so the result is normal and the exponent just shifts.
-  IO[0] = withHighWord(y, highWord(y) + (k << 20));
+  // y·2^k: k in [−1021, 1023] and y in (0.7, 1.5), so the result is normal and the exponent just
+  // shifts (fdlibm adds k to y's exponent field).
+  IO[0] = y * POW2[1024 + k]!;
 }
 
 const HALF_LN2 = 3.46573590279972654709e-1;
@@ -324,17 +326,17 @@ export function expm1Stored(): void {
     IO[0] = x - (x * e - z);
     return;
   }
-  const twoPowK = fromWords((1023 + k) << 20, 0);
+  const twoPowK = POW2[1024 + k]!;
   e = x * (e - c) - c;
   e -= z;
   if (k === -1) IO[0] = 0.5 * (x - e) - 0.5;
   else if (k === 1) IO[0] = x < -0.25 ? -2 * (e - (x + 0.5)) : 1 + 2 * (x - e);
   else if (k <= -2) IO[0] = (1 - (e - x)) * twoPowK - 1; // |k| ≤ 56 here: no overflow path
   else if (k < 20) {
-    t = fromWords(0x3ff00000 - (0x200000 >> k), 0); // 1 − 2^−k
+    t = 1 - POW2[1024 - k]!; // exact for k < 53
     IO[0] = (t - (e - x)) * twoPowK;
   } else {
-    t = fromWords((1023 - k) << 20, 0); // 2^−k
+    t = POW2[1024 - k]!; // 2^−k
     IO[0] = (x - (e + t) + 1) * twoPowK;
   }
 }
@@ -351,9 +353,10 @@ function splitLog(): void {
   const high = highWord(x);
   const hx = high & 0xfffff;
   const i = (hx + 0x95f64) & 0x100000;
-  SPLIT[0] = (high >> 20) - 1023 + (i >> 20);
+  const k = (high >> 20) - 1023 + (i >> 20);
+  SPLIT[0] = k;
   SPLIT[1] = hx;
-  IO[1] = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+  IO[1] = x * POW2[1024 - k]! - 1; // fdlibm sets x's exponent to 0 or −1: x·2^-k
 }
 
 export function log(x: number): number {
@@ -443,12 +446,6 @@ const DP_LO = 1.35003920212974897128e-8;
 const POW_LN2 = 6.93147180559945309417e-1;
 const POW_LN2_HI = 6.93147182464599609375e-1;
 const POW_LN2_LO = -1.90465429995776804525e-9;
-
-/** 2^k for k = −1024…1023 at POW2[k + 1024] (halving is exact down to the subnormals). */
-const POW2 = new Float64Array(2048);
-POW2[1024] = 1;
-for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
-for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
 
 /**
  * Whether x = base[0] is a base of fdlibm __ieee754_pow's general case: finite, normal, positive
