@@ -59,7 +59,8 @@ for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
  * tiny so that V8 inlines them at every call site; a call it does not inline boxes each double
  * argument and result into a fresh heap number, a typed array slot does not. Callers too large
  * for V8 to inline the wrappers into (helium's properties) use IO and the `…Stored` bodies
- * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0].
+ * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0] (powFromBase: several
+ * exponents of one base).
  */
 export const IO = new Float64Array(2);
 
