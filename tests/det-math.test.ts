@@ -166,7 +166,9 @@ describe('det-math is stdlib bit for bit', () => {
   it('pow, over the exponents the kernel uses, random ones and the special operands', () => {
     // constant exponents of the call sites (helium, heat transfer, bottle, tank, java-pow), and integers
     const kernelY = [0.75, 2 / 3, 0.15, 0.2498126, 0.618, -0.3286, -7.6351, 0.4489, 0.345, 0.33333, -2, 5, 0.8, 0.4, 0.3];
-    const specialY = [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, 1.5, -3, 2 ** 31, 2 ** 31 + 1, 2 ** 64, 1e300, -1e300];
+    // 2^31 + 2^11 is the first |y| past the general case (its high word 0x41e00001)
+    const bigY = [2 ** 31, 2 ** 31 + 1, 2 ** 31 + 2 ** 11 - 2 ** -21, 2 ** 31 + 2 ** 11];
+    const specialY = [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, 1.5, -3, ...bigY, ...bigY.map((y) => -y), 2 ** 64, 1e300, -1e300];
     const ys = [...kernelY, ...specialY, ...[...Array(41).keys()].map((i) => i - 20), Infinity, -Infinity, NaN];
     const xs = inputs(
       [
@@ -218,6 +220,8 @@ describe('det-math is stdlib bit for bit', () => {
       check(x, randomY(next));
     }
     for (let k = 0; k < 20_000; k++) check(fromBits(0x7fe00000 | (next() & 0xfffff), next()), uniform(-1, 1)(next)); // x ≥ 2^1023
+    // |y| around 2^31 + 2^11 with x near 1, where stdlib switches from log2(x) to a series for log(x)
+    for (let k = 0; k < 50_000; k++) check(1 + uniform(-(2 ** -21), 2 ** -21)(next), (k & 1 ? 1 : -1) * (2 ** 31 + 2 ** 11 + uniform(-64, 64)(next)));
     for (let k = -1100; k <= 1100; k++) for (const x of [2, 2 + 2 ** -51, 1.9999999999999998, 4, 0.5]) check(x, k); // pow's powers of two
     expect(mismatch).toBeUndefined();
   });
