@@ -511,8 +511,8 @@ function log2Base(base: Float64Array): void {
 }
 
 /**
- * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial): y·log2(x) as
- * hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
+ * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial):
+ * y·log2(x) as hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
  */
 function exp2Base(base: Float64Array): void {
   const y = IO[1]!;
@@ -554,7 +554,7 @@ function exp2Base(base: Float64Array): void {
   const rr = (z * tz) / (tz - 2) - (w + z * w);
   z = 1 - (rr - z);
   // z·2^m: fdlibm adds m to z's exponent, or for a subnormal result rounds once in ldexp, as a
-  // multiplication by 2^m does (|m| < 1022: 2^m is normal)
+  // multiplication by 2^m does (|m| ≤ 1022: 2^m is normal)
   IO[0] = z * POW2[1024 + m]!;
 }
 
