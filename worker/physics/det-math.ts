@@ -37,16 +37,6 @@ function highWord(x: number): number {
   F64[0] = x;
   return U32[1]! | 0;
 }
-function fromWords(high: number, low: number): number {
-  U32[1] = high;
-  U32[0] = low;
-  return F64[0]!;
-}
-function withHighWord(x: number, high: number): number {
-  F64[0] = x;
-  U32[1] = high;
-  return F64[0]!;
-}
 function withZeroLowWord(x: number): number {
   F64[0] = x;
   U32[0] = 0;
@@ -54,11 +44,23 @@ function withZeroLowWord(x: number): number {
 }
 
 /**
+ * 2^k for k = −1024…1023 at POW2[k + 1024] (halving is exact down to the subnormals). Where fdlibm
+ * sets the exponent field of a normal double, we multiply by one of them: the same bits (nothing
+ * rounds), without writing a word and reading the double back, which stalls store forwarding
+ * (~5 ns on the critical path each).
+ */
+const POW2 = new Float64Array(2048);
+POW2[1024] = 1;
+for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
+for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
+
+/**
  * Arguments into the out-of-line bodies below and results back out. The exported functions are
  * tiny so that V8 inlines them at every call site; a call it does not inline boxes each double
  * argument and result into a fresh heap number, a typed array slot does not. Callers too large
  * for V8 to inline the wrappers into (helium's properties) use IO and the `…Stored` bodies
- * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0].
+ * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0] (powFromBase: several
+ * exponents of one base).
  */
 export const IO = new Float64Array(2);
 
@@ -264,8 +266,9 @@ export function expStored(): void {
           (-0.0027777777777015593 +
             t * (0.00006613756321437934 + t * (-0.0000016533902205465252 + t * 4.1381367970572385e-8))));
   const y = 1 - (lo - (r * c) / (2 - c) - hi);
-  // y·2^k: |k| ≤ 1022 and y in (0.7, 1.5), so the result is normal and the exponent just shifts.
-  IO[0] = withHighWord(y, highWord(y) + (k << 20));
+  // y·2^k: k in [−1021, 1023] and y in (0.7, 1.5), so the result is normal and the exponent just
+  // shifts (fdlibm adds k to y's exponent field).
+  IO[0] = y * POW2[1024 + k]!;
 }
 
 const HALF_LN2 = 3.46573590279972654709e-1;
@@ -324,17 +327,17 @@ export function expm1Stored(): void {
     IO[0] = x - (x * e - z);
     return;
   }
-  const twoPowK = fromWords((1023 + k) << 20, 0);
+  const twoPowK = POW2[1024 + k]!;
   e = x * (e - c) - c;
   e -= z;
   if (k === -1) IO[0] = 0.5 * (x - e) - 0.5;
   else if (k === 1) IO[0] = x < -0.25 ? -2 * (e - (x + 0.5)) : 1 + 2 * (x - e);
   else if (k <= -2) IO[0] = (1 - (e - x)) * twoPowK - 1; // |k| ≤ 56 here: no overflow path
   else if (k < 20) {
-    t = fromWords(0x3ff00000 - (0x200000 >> k), 0); // 1 − 2^−k
+    t = 1 - POW2[1024 - k]!; // exact for k < 53
     IO[0] = (t - (e - x)) * twoPowK;
   } else {
-    t = fromWords((1023 - k) << 20, 0); // 2^−k
+    t = POW2[1024 - k]!; // 2^−k
     IO[0] = (x - (e + t) + 1) * twoPowK;
   }
 }
@@ -351,9 +354,10 @@ function splitLog(): void {
   const high = highWord(x);
   const hx = high & 0xfffff;
   const i = (hx + 0x95f64) & 0x100000;
-  SPLIT[0] = (high >> 20) - 1023 + (i >> 20);
+  const k = (high >> 20) - 1023 + (i >> 20);
+  SPLIT[0] = k;
   SPLIT[1] = hx;
-  IO[1] = withHighWord(x, hx | (i ^ 0x3ff00000)) - 1;
+  IO[1] = x * POW2[1024 - k]! - 1; // fdlibm sets x's exponent to 0 or −1: x·2^-k
 }
 
 export function log(x: number): number {
@@ -445,32 +449,41 @@ const POW_LN2_HI = 6.93147182464599609375e-1;
 const POW_LN2_LO = -1.90465429995776804525e-9;
 
 /**
- * x^y for finite normal x > 0, x ≠ 1 and |y| < 2^31 (fdlibm __ieee754_pow's general case): log2(x)
- * in extra precision as t1 + t2, y·log2(x) as hp + lp, then 2^(hp+lp). Anything it cannot finish
- * exactly as stdlib does (overflow, underflow, a subnormal result) goes to stdlib.
+ * Whether x = base[0] is a base of fdlibm __ieee754_pow's general case: finite, normal, positive
+ * and not 1 (its high word in [0x00100000, 0x7ff00000)). An array, not a double, crosses the
+ * call, should V8 not inline it.
  */
-function powPositive(): void {
-  const x = IO[0]!;
-  const y = IO[1]!;
+function isGeneralBase(base: Float64Array): boolean {
+  const x = base[0]!;
+  return x >= 2.2250738585072014e-308 && x < Infinity && x !== 1;
+}
+
+/**
+ * base[1] + base[2] = log2(base[0]) in extra precision (fdlibm's t1 + t2), for a base in the
+ * general case (isGeneralBase): n + log2(ax) with ax = x·2^-n scaled to near 1 or 1.5.
+ */
+function log2Base(base: Float64Array): void {
+  const x = base[0]!;
   const ahx = highWord(x);
-  // log2(x) = n + log2(ax), ax in [1, 2) scaled to near 1 or 1.5
   let n = (ahx >> 20) - 1023;
   const j = ahx & 0xfffff;
-  let hax = j | 0x3ff00000;
   let k = 0;
+  // ax's top 21 bits with the last one cleared, as fdlibm builds them into ht below
+  let axHigh = 1 + (j & ~1) * 2 ** -20;
   if (j <= 0x3988e) k = 0;
   else if (j < 0xbb67a) k = 1;
   else {
     n += 1;
-    hax -= 0x00100000;
+    axHigh *= 0.5;
   }
-  const ax = withHighWord(x, hax);
+  // fdlibm sets ax's high word: an exact scaling by a power of two (x is normal)
+  const ax = x * POW2[1024 - n]!;
   const bp = k === 0 ? 1 : 1.5;
   let u = ax - bp;
   let v = 1 / (ax + bp);
   const ss = u * v;
   const hs = withZeroLowWord(ss);
-  let ht = fromWords(((hax >> 1) | 0x20000000) + 0x00080000 + (k << 18), 0);
+  let ht = axHigh + bp;
   let lt = ax - (ht - bp);
   const ls = v * (u - hs * ht - hs * lt);
   let s2 = ss * ss;
@@ -493,30 +506,37 @@ function powPositive(): void {
   const lz = CP_LO * hpl + lpl * CP + (k === 0 ? 0 : DP_LO);
   const dp = k === 0 ? 0 : DP_HI;
   const t1 = withZeroLowWord(hz + lz + dp + n);
-  const t2 = lz - (t1 - n - dp - hz);
+  base[1] = t1;
+  base[2] = lz - (t1 - n - dp - hz);
+}
 
-  // y·log2(x) = hp + lp
+/**
+ * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial):
+ * y·log2(x) as hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
+ */
+function exp2Base(base: Float64Array): void {
+  const y = IO[1]!;
+  const t1 = base[1]!;
   const y1 = withZeroLowWord(y);
-  const lp = (y - y1) * t1 + y * t2;
+  const lp = (y - y1) * t1 + y * base[2]!;
   let hp = y1 * t1;
   const z0 = lp + hp;
   const jz = highWord(z0);
-  if ((jz & 0x7fffffff) >= 0x408ff000) {
-    IO[0] = fdlibmPow(x, y); // |y·log2 x| ≥ 1023: near or past the range
+  const iz = jz & 0x7fffffff;
+  if (iz >= 0x408ff000) {
+    IO[0] = fdlibmPow(base[0]!, y); // near or past overflow and underflow
     return;
   }
 
   // 2^(hp+lp) = 2^m · 2^(frac)
-  const iz = jz & 0x7fffffff;
   let m = 0;
   if (iz > 0x3fe00000) {
-    // |z| > 0.5: split off the nearest integer m
-    let nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
+    // |z| > 0.5: split off the nearest integer m (fdlibm builds it as a double from words)
+    const nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
     const kk = ((nn & 0x7fffffff) >> 20) - 1023;
-    const t = fromWords(nn & ~(0xfffff >> kk), 0);
-    nn = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
-    m = jz < 0 ? -nn : nn;
-    hp -= t;
+    m = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
+    if (jz < 0) m = -m;
+    hp -= m;
   }
   const t = withZeroLowWord(lp + hp);
   const uu = t * POW_LN2_HI;
@@ -533,8 +553,34 @@ function powPositive(): void {
             tt * (0.00006613756321437934 + tt * (-0.0000016533902205465252 + tt * 4.1381367970572385e-8))));
   const rr = (z * tz) / (tz - 2) - (w + z * w);
   z = 1 - (rr - z);
-  const hr = (highWord(z) + (m << 20)) | 0;
-  IO[0] = hr >> 20 <= 0 ? fdlibmPow(x, y) : withHighWord(z, hr); // a subnormal result: stdlib's ldexp rounds it
+  // z·2^m: fdlibm adds m to z's exponent, or for a subnormal result rounds once in ldexp, as a
+  // multiplication by 2^m does (|m| ≤ 1022: 2^m is normal)
+  IO[0] = z * POW2[1024 + m]!;
+}
+
+/**
+ * IO[0] = x^y for x = base[0], y = IO[1] and true, unless fdlibm takes its general case (false):
+ * fdlibm's exact shortcuts for y come first, for every x; then ECMAScript's special values (NaN^0
+ * = 1, 1^NaN and (−1)^±∞ = NaN, where C and stdlib differ); stdlib for x ≤ 0, 1, subnormal or ∞,
+ * and for |y| ≥ 2^31·(1 + 2^-20) (y's high word above 0x41e00000).
+ */
+function powSpecial(base: Float64Array): boolean {
+  const x = base[0]!;
+  const y = IO[1]!;
+  if (y === 0) IO[0] = 1;
+  else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
+  else if (y === 1) IO[0] = x;
+  else if (y === 2) IO[0] = x * x;
+  else if (y === -1) IO[0] = 1 / x;
+  else if (y === 0.5) IO[0] = Math.sqrt(x);
+  else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
+  else if (y === 3) IO[0] = x * x * x;
+  else if (y === 4) IO[0] = x * x * (x * x);
+  else if (isGeneralBase(base) && Math.abs(y) < 2147485696) return false;
+  // +0^y as fdlibm gives it: frequent (a wall at its fluid's temperature), and a call to stdlib boxes its doubles
+  else if (x === 0 && 1 / x > 0) IO[0] = y > 0 ? 0 : Infinity;
+  else IO[0] = fdlibmPow(x, y);
+  return true;
 }
 
 /** x^y with ECMAScript's special values: NaN^0 = 1, 1^NaN and (−1)^±∞ = NaN (C and stdlib differ there). */
@@ -545,22 +591,36 @@ export function pow(x: number, y: number): number {
   return IO[0]!;
 }
 
+const POW_BASE = new Float64Array(3);
+
+/** IO[0] = IO[0]^IO[1], as pow. */
 export function powStored(): void {
-  const x = IO[0]!;
+  POW_BASE[0] = IO[0]!;
+  if (powSpecial(POW_BASE)) return;
   const y = IO[1]!;
-  const ahx = highWord(x);
-  // fdlibm's own exact shortcuts come first, for every x
-  if (y === 0) IO[0] = 1;
-  else if (Number.isNaN(y) || (Math.abs(x) === 1 && !Number.isFinite(y))) IO[0] = NaN;
-  else if (y === 1) IO[0] = x;
-  else if (y === 2) IO[0] = x * x;
-  else if (y === -1) IO[0] = 1 / x;
-  else if (y === 0.5) IO[0] = Math.sqrt(x);
-  else if (y === -0.5) IO[0] = 1 / Math.sqrt(x);
-  else if (y === 3) IO[0] = x * x * x;
-  else if (y === 4) IO[0] = x * x * (x * x);
-  else if (x > 0 && x !== 1 && ahx >= 0x00100000 && ahx < EXP_MASK_HIGH && (highWord(y) & 0x7fffffff) <= 0x41e00000) powPositive();
-  // +0^y as fdlibm gives it: frequent (a wall at its fluid's temperature), and a call to stdlib boxes its doubles
-  else if (ahx === 0 && x === 0) IO[0] = y > 0 ? 0 : Infinity;
-  else IO[0] = fdlibmPow(x, y); // x < 0, −0, 1, subnormal or ∞; |y| ≥ 2^31 or ∞
+  if (POW_BASE[0] === 2 && y >= -1024 && y <= 1023 && Math.trunc(y) === y) {
+    IO[0] = POW2[(1024 + y) | 0]!; // 2^k, exact in fdlibm too (the Java powers' scale factors)
+    return;
+  }
+  log2Base(POW_BASE);
+  exp2Base(POW_BASE);
+}
+
+/**
+ * A base for several pows: `base[0] = x; setPowBase(base);` once, then `IO[1] = y;
+ * powFromBase(base);` leaves pow(x, y) in IO[0], the same bits, for any y: fdlibm's log2(x) is
+ * a function of x alone, so the shared part is computed once.
+ */
+export function newPowBase(): Float64Array {
+  return new Float64Array(3);
+}
+
+/** Prepares base (its x in base[0]) for powFromBase. */
+export function setPowBase(base: Float64Array): void {
+  if (isGeneralBase(base)) log2Base(base);
+}
+
+/** IO[0] = base[0]^IO[1], as pow, with setPowBase's log2 of the base. */
+export function powFromBase(base: Float64Array): void {
+  if (!powSpecial(base)) exp2Base(base);
 }
