@@ -33,15 +33,9 @@ const U32 = new Uint32Array(F64.buffer);
 F64[0] = 1;
 if (U32[1] !== 0x3ff00000) throw new Error('det-math: big-endian doubles are not supported');
 
-function highWord(x: number): number {
-  F64[0] = x;
-  return U32[1]! | 0;
-}
-function withZeroLowWord(x: number): number {
-  F64[0] = x;
-  U32[0] = 0;
-  return F64[0]!;
-}
+// The words are read and written in place (`F64[0] = x; … U32[1]! | 0`), not through small helper
+// functions: a helper V8 does not inline at a call site (it skips sites that were rare when the
+// caller was compiled) boxes the double it gets or returns, and a high word above 2^30 too.
 
 /**
  * 2^k for k = −1024…1023 at POW2[k + 1024] (halving is exact down to the subnormals). Where fdlibm
@@ -87,15 +81,18 @@ function reduceMedium(): number {
   const n = Math.round(x * INVPIO2);
   let r = x - n * PIO2_1;
   let w = n * PIO2_1T;
-  const j = (highWord(x) >> 20) & 0x7ff;
+  F64[0] = x;
+  const j = (U32[1]! >> 20) & 0x7ff;
   let y0 = r - w;
-  if (j - ((highWord(y0) >> 20) & 0x7ff) > 16) {
+  F64[0] = y0;
+  if (j - ((U32[1]! >> 20) & 0x7ff) > 16) {
     let t = r;
     w = n * PIO2_2;
     r = t - w;
     w = n * PIO2_2T - (t - r - w);
     y0 = r - w;
-    if (j - ((highWord(y0) >> 20) & 0x7ff) > 49) {
+    F64[0] = y0;
+    if (j - ((U32[1]! >> 20) & 0x7ff) > 49) {
       t = r;
       w = n * PIO2_3;
       r = t - w;
@@ -128,7 +125,8 @@ function reduceBy(k: number): number {
 
 /** Quadrant of IO[0] with the remainder in REDUCED, for π/4 < |IO[0]| < 2^19·π/2. */
 function reduce(): number {
-  const ix = highWord(IO[0]!) & 0x7fffffff;
+  F64[0] = IO[0]!;
+  const ix = U32[1]! & 0x7fffffff;
   if (ix <= 0x400f6a7a) {
     // |x| ≤ 5π/4
     if ((ix & 0xfffff) === 0x921fb) return reduceMedium(); // near a multiple of π/2: cancellation
@@ -142,34 +140,14 @@ function reduce(): number {
   return reduceMedium();
 }
 
-/** sin(x + y) on [−π/4, π/4], y the tail of x (fdlibm __kernel_sin). */
-function kernelSin(x: number, y: number): number {
-  const z = x * x;
-  const w = z * z;
-  const r =
-    8.33333333332248946124e-3 +
-    z * (-1.98412698298579493134e-4 + z * 2.75573137070700676789e-6) +
-    z * w * (-2.50507602534068634195e-8 + z * 1.58969099521155010221e-10);
-  const v = z * x;
-  if (y === 0) return x + v * (-1.66666666666666324348e-1 + z * r);
-  return x - (z * (0.5 * y - v * r) - y - v * -1.66666666666666324348e-1);
-}
-
-/** cos(x + y) on [−π/4, π/4] (fdlibm __kernel_cos). */
-function kernelCos(x: number, y: number): number {
-  const z = x * x;
-  let w = z * z;
-  let r = z * (0.0416666666666666 + z * (-0.001388888888887411 + z * 0.00002480158728947673));
-  r += w * w * (-2.7557314351390663e-7 + z * (2.087572321298175e-9 + z * -1.1359647557788195e-11));
-  const hz = 0.5 * z;
-  w = 1 - hz;
-  return w + (1 - w - hz + (z * r - x * y));
-}
-
-/** io[0], io[1] = sin, cos of io[0]. */
+/**
+ * io[0], io[1] = sin, cos of io[0]: the reduction to y0 + y1 on [−π/4, π/4], then fdlibm's
+ * __kernel_sin and __kernel_cos of it (written out here, sharing z = y0²).
+ */
 function sinCosStored(io: Float64Array): void {
   const x = io[0]!;
-  const ix = highWord(x) & 0x7fffffff;
+  F64[0] = x;
+  const ix = U32[1]! & 0x7fffffff;
   let y0 = x;
   let y1 = 0;
   let n = 0;
@@ -184,13 +162,25 @@ function sinCosStored(io: Float64Array): void {
     n = reduce();
     y0 = REDUCED[0]!;
     y1 = REDUCED[1]!;
-  } else if (ix < 0x3e500000) {
-    // |x| < 2^-26: sin x = x, and cos x = 1 below 2^-27
-    io[1] = ix < 0x3e400000 ? 1 : kernelCos(x, 0);
+  } else if (ix < 0x3e400000) {
+    io[1] = 1; // |x| < 2^-27: sin x = x (still in io[0]), cos x = 1
     return;
   }
-  const s = kernelSin(y0, y1);
-  const c = kernelCos(y0, y1);
+  // For 2^-27 ≤ |x| < 2^-26 fdlibm's sin is x as well, and cos its kernel at (x, 0).
+  const tiny = ix < 0x3e500000;
+  const z = y0 * y0;
+  const zz = z * z;
+  const sr =
+    8.33333333332248946124e-3 +
+    z * (-1.98412698298579493134e-4 + z * 2.75573137070700676789e-6) +
+    z * zz * (-2.50507602534068634195e-8 + z * 1.58969099521155010221e-10);
+  const v = z * y0;
+  const s = tiny ? x : y1 === 0 ? y0 + v * (-1.66666666666666324348e-1 + z * sr) : y0 - (z * (0.5 * y1 - v * sr) - y1 - v * -1.66666666666666324348e-1);
+  let cr = z * (0.0416666666666666 + z * (-0.001388888888887411 + z * 0.00002480158728947673));
+  cr += zz * zz * (-2.7557314351390663e-7 + z * (2.087572321298175e-9 + z * -1.1359647557788195e-11));
+  const hz = 0.5 * z;
+  const cw = 1 - hz;
+  const c = cw + (1 - cw - hz + (z * cr - y0 * y1));
   switch (n & 3) {
     case 0:
       io[0] = s;
@@ -301,21 +291,16 @@ export function expm1Stored(): void {
   let k = 0;
   let c = 0;
   if (ax > HALF_LN2) {
-    let hi: number;
-    let lo: number;
-    if (ax < LN2_HALFX3) {
-      k = x0 < 0 ? -1 : 1;
-      hi = x0 < 0 ? x0 + LN2_HI : x0 - LN2_HI;
-      lo = x0 < 0 ? -LN2_LO : LN2_LO;
-    } else {
-      k = (x0 < 0 ? LOG2_E * x0 - 0.5 : LOG2_E * x0 + 0.5) | 0;
-      hi = x0 - k * LN2_HI; // exact
-      lo = k * LN2_LO;
-    }
+    // k = ±1 below 1.5·ln2: x ∓ ln2_hi and ±ln2_lo, written as k·… (the same doubles) so that hi
+    // and lo are computed in both branches: a module constant on one side of a branch made V8
+    // keep lo tagged, boxing the other side.
+    k = ax < LN2_HALFX3 ? (x0 < 0 ? -1 : 1) : (x0 < 0 ? LOG2_E * x0 - 0.5 : LOG2_E * x0 + 0.5) | 0;
+    const hi = x0 - k * LN2_HI; // exact
+    const lo = k * LN2_LO;
     x = hi - lo;
     c = hi - x - lo;
-  } else if (highWord(ax) < 0x3c900000) {
-    return; // |x| < 2^-54: x itself (still in IO[0])
+  } else if (ax < 5.551115123125783e-17) {
+    return; // |x| < 2^-54 (fdlibm: its high word below 0x3c900000): x itself (still in IO[0])
   }
   const halfX = 0.5 * x;
   const z = x * halfX;
@@ -351,7 +336,8 @@ const SPLIT = new Int32Array(2);
  */
 function splitLog(): void {
   const x = IO[0]!;
-  const high = highWord(x);
+  F64[0] = x;
+  const high = U32[1]! | 0;
   const hx = high & 0xfffff;
   const i = (hx + 0x95f64) & 0x100000;
   const k = (high >> 20) - 1023 + (i >> 20);
@@ -369,7 +355,8 @@ export function log(x: number): number {
 /** IO[0] = ln IO[0] (fdlibm __ieee754_log, as stdlib's ln). */
 export function logStored(): void {
   const x = IO[0]!;
-  const high = highWord(x);
+  F64[0] = x;
+  const high = U32[1]! | 0;
   if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH) {
     IO[0] = stdlibLog(x); // ≤ 0, NaN, subnormal, ∞
     return;
@@ -386,7 +373,7 @@ export function logStored(): void {
     return;
   }
   const s = f / (2 + f);
-  const r = logSeries(s * s);
+  const r = logSeries(s);
   if (((hx - 0x6147a) | (0x6b851 - hx)) > 0) {
     const hfsq = 0.5 * f * f;
     IO[0] = k === 0 ? f - (hfsq - s * (hfsq + r)) : k * LN2_HI - (hfsq - (s * (hfsq + r) + k * LN2_LO) - f);
@@ -395,8 +382,13 @@ export function logStored(): void {
   }
 }
 
-/** The series of log((1 + s)/(1 − s)) − 2s − 2s³/3 … in z = s² (fdlibm's Lg1…Lg7), shared by log and log10. */
-function logSeries(z: number): number {
+/**
+ * The series of log((1 + s)/(1 − s)) − 2s − 2s³/3 … in z = s² (fdlibm's Lg1…Lg7), shared by log
+ * and log10. Small enough for V8 to inline wherever it is called, which is all a double argument
+ * needs not to be boxed.
+ */
+function logSeries(s: number): number {
+  const z = s * s;
   const w = z * z;
   const t1 = w * (0.3999999999940942 + w * (0.22222198432149784 + w * 0.15313837699209373));
   const t2 = z * (0.6666666666666735 + w * (0.2857142874366239 + w * (0.1818357216161805 + w * 0.14798198605116586)));
@@ -417,7 +409,8 @@ const LOG10_2_LO = 3.69423907715893078616e-13;
 /** IO[0] = log10 IO[0] (FreeBSD's e_log10.c as stdlib ports it: log1p's kernel, in extra precision). */
 export function log10Stored(): void {
   const x = IO[0]!;
-  const high = highWord(x);
+  F64[0] = x;
+  const high = U32[1]! | 0;
   if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH || x === 1) {
     IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞, and 1 (exactly 0)
     return;
@@ -427,8 +420,10 @@ export function log10Stored(): void {
   const k = SPLIT[0]!;
   const hfsq = 0.5 * f * f;
   const s = f / (2 + f);
-  const r = s * (hfsq + logSeries(s * s));
-  const hi = withZeroLowWord(f - hfsq);
+  const r = s * (hfsq + logSeries(s));
+  F64[0] = f - hfsq;
+  U32[0] = 0;
+  const hi = F64[0]!;
   const lo = f - hi - hfsq + r;
   const y2 = k * LOG10_2_HI;
   const valHi = hi * IVLN10_HI;
@@ -464,7 +459,8 @@ function isGeneralBase(base: Float64Array): boolean {
  */
 function log2Base(base: Float64Array): void {
   const x = base[0]!;
-  const ahx = highWord(x);
+  F64[0] = x;
+  const ahx = U32[1]! | 0;
   let n = (ahx >> 20) - 1023;
   const j = ahx & 0xfffff;
   let k = 0;
@@ -482,7 +478,9 @@ function log2Base(base: Float64Array): void {
   let u = ax - bp;
   let v = 1 / (ax + bp);
   const ss = u * v;
-  const hs = withZeroLowWord(ss);
+  F64[0] = ss;
+  U32[0] = 0;
+  const hs = F64[0]!;
   let ht = axHigh + bp;
   let lt = ax - (ht - bp);
   const ls = v * (u - hs * ht - hs * lt);
@@ -496,16 +494,22 @@ function log2Base(base: Float64Array): void {
           s2 * (0.33333332981837743 + s2 * (0.272728123808534 + s2 * (0.23066074577556175 + s2 * 0.20697501780033842)))));
   r += ls * (hs + ss);
   s2 = hs * hs;
-  ht = withZeroLowWord(3 + s2 + r);
+  F64[0] = 3 + s2 + r;
+  U32[0] = 0;
+  ht = F64[0]!;
   lt = r - (ht - 3 - s2);
   u = hs * ht;
   v = ls * ht + lt * ss;
-  const hpl = withZeroLowWord(u + v);
+  F64[0] = u + v;
+  U32[0] = 0;
+  const hpl = F64[0]!;
   const lpl = v - (hpl - u);
   const hz = CP_HI * hpl;
   const lz = CP_LO * hpl + lpl * CP + (k === 0 ? 0 : DP_LO);
   const dp = k === 0 ? 0 : DP_HI;
-  const t1 = withZeroLowWord(hz + lz + dp + n);
+  F64[0] = hz + lz + dp + n;
+  U32[0] = 0;
+  const t1 = F64[0]!;
   base[1] = t1;
   base[2] = lz - (t1 - n - dp - hz);
 }
@@ -517,11 +521,14 @@ function log2Base(base: Float64Array): void {
 function exp2Base(base: Float64Array): void {
   const y = IO[1]!;
   const t1 = base[1]!;
-  const y1 = withZeroLowWord(y);
+  F64[0] = y;
+  U32[0] = 0;
+  const y1 = F64[0]!;
   const lp = (y - y1) * t1 + y * base[2]!;
   let hp = y1 * t1;
   const z0 = lp + hp;
-  const jz = highWord(z0);
+  F64[0] = z0;
+  const jz = U32[1]! | 0;
   const iz = jz & 0x7fffffff;
   if (iz >= 0x408ff000) {
     IO[0] = fdlibmPow(base[0]!, y); // near or past overflow and underflow
@@ -538,7 +545,9 @@ function exp2Base(base: Float64Array): void {
     if (jz < 0) m = -m;
     hp -= m;
   }
-  const t = withZeroLowWord(lp + hp);
+  F64[0] = lp + hp;
+  U32[0] = 0;
+  const t = F64[0]!;
   const uu = t * POW_LN2_HI;
   const vv = (lp - (t - hp)) * POW_LN2 + t * POW_LN2_LO;
   let z = uu + vv;

@@ -57,18 +57,27 @@ export const ALPHA_IO = new Float64Array(3);
 export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): void {
   const d = ALPHA_IO[1]!;
   const l = ALPHA_IO[2]!;
-  let r = ALPHA_IO[0]!;
   const pr = (CP_HELIUM * he.eta) / he.lambda;
-  if (r > RE_MAX) {
+  // Re is clamped in ALPHA_IO itself: a local that is either a computed Re or a module constant
+  // would be kept tagged by V8, boxing every Re.
+  if (ALPHA_IO[0]! > RE_MAX) {
     log.info('Re number exceeding upper limit', source);
-    r = RE_MAX;
-  } else if (r < RE_TURBULENT) {
+    ALPHA_IO[0] = RE_MAX;
+  } else if (ALPHA_IO[0]! < RE_TURBULENT) {
     if (!quirks.laminarNoHeatTransfer) {
-      ALPHA_IO[0] = (laminarNusselt(Math.max(r, 0), pr, d, l) * he.lambda) / d;
+      // Hausen: Nu = 3.66 + 0.0668·Gz / (1 + 0.04·Gz^(2/3)), Gz = Re·Pr·d/l. At Re 2300 it meets the
+      // turbulent correlation only roughly (there is no sharp transition in reality either).
+      const gz = (Math.max(ALPHA_IO[0]!, 0) * pr * d) / l;
+      det.IO[0] = gz;
+      det.IO[1] = 2 / 3;
+      det.powStored();
+      const nu = NU_LAMINAR + (0.0668 * gz) / (1 + 0.04 * det.IO[0]!);
+      ALPHA_IO[0] = (nu * he.lambda) / d;
       return;
     }
-    r = RE_NO_HEAT_TRANSFER;
+    ALPHA_IO[0] = RE_NO_HEAT_TRANSFER;
   }
+  const r = ALPHA_IO[0]!;
   const exponent = quirks.nusseltIntegerExponent ? NUSSELT_EXPONENT : GNIELINSKI_EXPONENT;
   // det-math's bodies through its IO: V8 does not always inline the det.pow/det.log10 wrappers
   // here, and a call it does not inline boxes its doubles.
@@ -88,15 +97,6 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
   det.powStored();
   const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + io[0]!);
   ALPHA_IO[0] = (nu * he.lambda) / d;
-}
-
-/**
- * Hausen: Nu = 3.66 + 0.0668·Gz / (1 + 0.04·Gz^(2/3)), Gz = Re·Pr·d/l. At Re 2300 it meets the
- * turbulent correlation only roughly (there is no sharp transition in reality either).
- */
-function laminarNusselt(re: number, pr: number, d: number, l: number): number {
-  const gz = (re * pr * d) / l;
-  return NU_LAMINAR + (0.0668 * gz) / (1 + 0.04 * det.pow(gz, 2 / 3));
 }
 
 /**

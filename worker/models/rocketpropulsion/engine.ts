@@ -65,13 +65,16 @@ function isentropicExponent(p: Float64Array): number {
 }
 
 /**
- * The area-ratio residual F(x) = ε/t1 − x^(−1/κ)·(1 − x^((κ−1)/κ))^(−1/2) and its slope dF/dx,
- * each power evaluated once (the same values the formula computes twice).
+ * One Newton step on the area-ratio residual F(x) = ε/t1 − x^(−1/κ)·(1 − x^((κ−1)/κ))^(−1/2)
+ * with its slope dF/dx, each power evaluated once (the same values the formula computes twice).
  * `spuriousTerm` (`quirks.engineNewtonSpuriousTerm`): OSK 3.7 adds the constant ε/t1 to the
  * derivative (it should vanish). It is small against the true slope at the reference's
  * operating point, so Newton still converges, in other steps.
  */
-function areaRatioNewtonStep(x: number, k: number, epsOverT1: number, spuriousTerm: boolean): number {
+function areaRatioNewtonStep(spuriousTerm: boolean): void {
+  const x = NEWTON[0]!;
+  const k = NEWTON[1]!;
+  const epsOverT1 = NEWTON[2]!;
   const xPowA = javaPow(x, (k - 1) / k);
   const xPowB = javaPow(x, -1 / k);
   const u = 1 - xPowA;
@@ -79,8 +82,11 @@ function areaRatioNewtonStep(x: number, k: number, epsOverT1: number, spuriousTe
   const f = epsOverT1 - xPowB * uPowHalf;
   const first = (-1 / k) * javaPow(x, -1 - 1 / k) * uPowHalf;
   const slope = (spuriousTerm ? epsOverT1 : 0) - first + xPowB * (-((k - 1) / (2 * k)) * javaPow(x, (k - 1) / k - 1) * javaPow(u, -1.5));
-  return x - f / slope;
+  NEWTON[0] = x - f / slope;
 }
+
+/** x, κ and ε/t1 into areaRatioNewtonStep, the next x out (NEWTON[0]): no double crosses its call. */
+const NEWTON = new Float64Array(3);
 
 const R = readable;
 
@@ -207,7 +213,11 @@ export class Engine extends defineModel({
     while (Math.abs(prev - x) > NEWTON_TOLERANCE || i === 0) {
       i += 1;
       prev = x;
-      x = areaRatioNewtonStep(prev, k, epsOverT1, this.ctx.quirks.engineNewtonSpuriousTerm);
+      NEWTON[0] = prev;
+      NEWTON[1] = k;
+      NEWTON[2] = epsOverT1;
+      areaRatioNewtonStep(this.ctx.quirks.engineNewtonSpuriousTerm);
+      x = NEWTON[0]!;
       if (i >= NEWTON_MAX_ITER || x < 0.0) {
         x = NEWTON_FALLBACK_PE / pc;
         this.ctx.log.debug('Engine: Iteration for nozzle exit pressure, no solution found', this.name);

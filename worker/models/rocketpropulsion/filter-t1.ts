@@ -44,16 +44,21 @@ export class FilterT1 extends defineModel(
   }
 
 
-  /** Housing-to-gas heat flow [W] at gas temperature tGas. */
-  private housingHeat(tGas: number): number {
-    if (!this.ctx.quirks.laminarNoHeatTransfer) return heatToGas(this.alfa * Math.PI * this.innerDiameter * this.length, this.temperature, tGas, this.mfin);
-    return this.alfa * Math.PI * this.innerDiameter * this.length * (this.temperature - tGas);
+  /**
+   * qHFlow: the housing-to-gas heat flow [W] at the inlet temperature. From the fields, not as an
+   * argument and a result: a call V8 does not inline boxes every double it passes.
+   */
+  private housingHeat(): void {
+    const tGas = this.tin;
+    if (!this.ctx.quirks.laminarNoHeatTransfer) this.qHFlow = heatToGas(this.alfa * Math.PI * this.innerDiameter * this.length, this.temperature, tGas, this.mfin);
+    else this.qHFlow = this.alfa * Math.PI * this.innerDiameter * this.length * (this.temperature - tGas);
   }
 
   override timeStep(_time: number, dt: number): number {
     this.readInlet();
     if (this.mfin <= MIN_FLOW) return STEP_OK;
-    this.qHFlow = this.housingHeat(this.tin) / HOUSING_HEAT_DIVISOR_TIMESTEP;
+    this.housingHeat();
+    this.qHFlow = this.qHFlow / HOUSING_HEAT_DIVISOR_TIMESTEP;
     this.temperature = this.temperature - (this.qHFlow * dt) / (this.mass * this.specificHeatCapacity);
     return STEP_OK;
   }
@@ -73,12 +78,12 @@ export class FilterT1 extends defineModel(
     ALPHA_IO[2] = this.length;
     gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
     this.alfa = ALPHA_IO[0]!;
-    this.qHFlow = this.housingHeat(this.tin);
+    this.housingHeat();
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);
     this.pout = this.pin - dp;
     this.tout = this.tin + dT;
-    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    this.writeOutlet(fluid);
     return STEP_OK;
   }
 }

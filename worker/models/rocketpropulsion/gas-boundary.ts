@@ -91,8 +91,20 @@ export abstract class GasLineElement extends Model {
   protected passThrough(fluid: string | null, pout: number): number {
     this.pout = pout;
     this.tout = this.tin;
-    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    this.writeOutlet(fluid);
     return STEP_OK;
+  }
+
+  /**
+   * The outlet port gets pout, tout and mfin. From the fields, not as arguments: a call V8 does
+   * not inline (it skips sites that were rare when the caller was compiled) boxes every double.
+   */
+  protected writeOutlet(fluid: string | null): void {
+    const out = this.outputPort;
+    out.fluid = fluid;
+    out.pressure = this.pout;
+    out.temperature = this.tout;
+    out.massflow = this.mfin;
   }
 
   override backIterStep(): number {

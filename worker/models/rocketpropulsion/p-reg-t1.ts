@@ -39,16 +39,20 @@ export class PRegT1 extends defineModel(
   }
 
 
-  /** Housing-to-gas heat flow [W] at gas temperature tGas. */
-  private housingHeat(tGas: number): number {
-    if (!this.ctx.quirks.laminarNoHeatTransfer) return heatToGas((this.alfa * Math.PI * this.innerDiameter * this.length) / 10, this.temperature, tGas, this.mfin);
-    return (this.alfa * (this.ctx.quirks.truncatedPi ? PI_REG : Math.PI) * this.innerDiameter * this.length * (this.temperature - tGas)) / 10;
+  /**
+   * qHFlow: the housing-to-gas heat flow [W] at the gas temperature tstatin. From the fields, not
+   * as an argument and a result: a call V8 does not inline boxes every double it passes.
+   */
+  private housingHeat(): void {
+    const tGas = this.tstatin;
+    if (!this.ctx.quirks.laminarNoHeatTransfer) this.qHFlow = heatToGas((this.alfa * Math.PI * this.innerDiameter * this.length) / 10, this.temperature, tGas, this.mfin);
+    else this.qHFlow = (this.alfa * (this.ctx.quirks.truncatedPi ? PI_REG : Math.PI) * this.innerDiameter * this.length * (this.temperature - tGas)) / 10;
   }
 
   override timeStep(_time: number, dt: number): number {
     this.readInlet();
     if (this.mfin <= MIN_FLOW) return STEP_OK;
-    this.qHFlow = this.housingHeat(this.tstatin);
+    this.housingHeat();
     this.tstatin = this.tstatin + this.qHFlow / (this.mfin * CP_HELIUM);
     this.temperature = this.temperature - (this.qHFlow * dt) / (this.mass * this.specificHeatCapacity);
     return STEP_OK;
@@ -87,11 +91,11 @@ export class PRegT1 extends defineModel(
     ALPHA_IO[2] = this.length;
     gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
     this.alfa = ALPHA_IO[0]!;
-    this.qHFlow = this.housingHeat(this.tout);
+    this.housingHeat(); // at tstatin = tout
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     this.tout = this.tout + dT;
     if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in press. regulator '${this.name}'`, this.name);
-    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    this.writeOutlet(fluid);
     return STEP_OK;
   }
 }

@@ -154,7 +154,7 @@ export class PipeT1 extends defineModel(
     this.march(Math.PI);
     this.tout = this.tstatin;
     if (this.tout - this.tin > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
-    this.outputPort.setOutput(fluid, this.pout, this.tout, this.mfin);
+    this.writeOutlet(fluid);
     return STEP_OK;
   }
 }

@@ -15,7 +15,7 @@ import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_ERROR, STEP_OK,
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { heliumState, updateHelium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
-import { javaPowInt, javaPowSeries, javaPowers } from '../../physics/java-pow.js';
+import { IO as JAVA_POW_IO, javaPowInt, javaPowSeriesStored, javaPowers, javaPowersStored } from '../../physics/java-pow.js';
 import * as det from '../../physics/det-math.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
@@ -258,8 +258,6 @@ function fuLiquidDensity(t: number): number {
   return 1150.34 + RHO_FU_D * t;
 }
 
-/** Σ c[i]·x^i over the 8 coefficients, summed in OSK's order. */
-const powerSeries = javaPowSeries;
 
 /** Nusselt law for the walls (sphere, free convection) and for the liquid–gas interface. */
 const NU_WALL_C = 0.098;
@@ -619,8 +617,11 @@ export class TankT1 extends defineModel({
   private oxidizerGeometry(t: CompartmentTerms, y: ArrayLike<number>): void {
     t.rhoLiq = oxLiquidDensity(y[OX.liqT]!);
     t.vLiq = y[OX.liqMass]! / t.rhoLiq;
-    const level = powerSeries(this.oxLevel, t.vLiq);
-    javaPowers(level, N_COEFF - 1, LEVEL_POWERS);
+    // The level Σ c[i]·V^i (OSK's order), then its powers: through java-pow's IO, no double crosses a call.
+    JAVA_POW_IO[0] = t.vLiq;
+    javaPowSeriesStored(this.oxLevel);
+    const level = JAVA_POW_IO[0]!;
+    javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
     if (level > this.HGOX) wettedAreas(t, this.oxCOutWSfc, this.oxCSepWSfc, this.oxSfc);
     else wettedAreas(t, this.oxCOutWSfc2, this.oxCSepWSfc2, this.oxSfc2);
     t.outerGasArea = this.FAWO - t.outerLiqArea;
@@ -630,8 +631,10 @@ export class TankT1 extends defineModel({
   private fuelGeometry(t: CompartmentTerms, y: ArrayLike<number>): void {
     t.rhoLiq = fuLiquidDensity(y[FU.liqT]!);
     t.vLiq = y[FU.liqMass]! / t.rhoLiq;
-    const level = powerSeries(this.fuLevel, t.vLiq);
-    javaPowers(level, N_COEFF - 1, LEVEL_POWERS);
+    JAVA_POW_IO[0] = t.vLiq;
+    javaPowSeriesStored(this.fuLevel);
+    const level = JAVA_POW_IO[0]!;
+    javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
     if (level > this.HGBR) wettedAreas(t, this.fuCOutWSfc, this.fuCSepWSfc, this.fuSfc);
     else wettedAreas(t, this.fuCOutWSfc2, this.fuCSepWSfc2, this.fuSfc2);
     t.outerGasArea = this.FAWB - t.outerLiqArea;
