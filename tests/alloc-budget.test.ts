@@ -48,39 +48,22 @@ async function warmStepBytes(name: string, steps: number, profile: SimulationPro
 }
 
 /**
- * Today's levels, with room for the run-to-run spread: they catch allocation coming back. Since
- * the kernel's libm moved from V8's Math.* to stdlib's fdlibm ports (worker/physics/det-math.ts),
- * a step allocated 14 KB (engine-off, osk-3.7), 3 KB (corrected) and 74–83 KB in the burn: boxed
- * doubles, 48–160 bytes a call, through stdlib's calls V8 does not inline. det-math's own sin, cos,
- * exp, log, log10 and pow box nothing where V8 inlines their tiny wrappers; measured now 2.8–3.6 KB
- * (engine-off, both profiles), 20–23 KB (burn, osk-3.7) and 31–47 KB (burn, corrected, whose level
- * differs from one process to the next); before
- * det-math 1.1, 0.7 and 8.5 KB (docs/performance.md). With det-math's own expm1 and its bodies
- * called through its IO array in helium, gasWallAlpha and the pipe: 2.6–3.0 KB (engine-off, both),
- * 10.4–11.4 KB (burn, osk-3.7) and 10.9–18 KB (burn, corrected).
+ * Each case's limit: issue 13's 2 KB budget, and below it for engine-off, which sits far inside
+ * (0.5–0.7 KB a step in both profiles; the burn 1.4–1.85 KB, the spread being V8's inlining
+ * decisions from one process to the next). History in docs/performance.md: 14 KB (engine-off) and
+ * 74–83 KB (burn) when the kernel's libm became stdlib's fdlibm ports; 2.6–3.0 and 9.4–11 KB after
+ * det-math's own functions; then no double crossing a call V8 may not inline.
  */
-const LIMIT_BYTES: Readonly<Record<string, Readonly<Record<string, number>>>> = {
-  'engine-off-2012': { 'osk-3.7': 4 * 1024, corrected: 4 * 1024 },
-  'engine-on-factor10': { 'osk-3.7': 14 * 1024, corrected: 24 * 1024 },
-};
-
-/** `withinBudget`: the case's warm step fits BUDGET_BYTES already (the burn does not yet: issue 13). */
 const CASES = [
-  { name: 'engine-off-2012', steps: 731, withinBudget: true },
-  { name: 'engine-on-factor10', steps: 300, withinBudget: false },
+  { name: 'engine-off-2012', steps: 731, limit: 1536 },
+  { name: 'engine-on-factor10', steps: 300, limit: BUDGET_BYTES },
 ] as const;
 
-describe.each(CASES)('a warm step of $name', ({ name, steps, withinBudget }) => {
-  it.each(PROFILES)(`allocates less than today's limit under %s`, async (physics, profile) => {
+describe.each(CASES)('a warm step of $name', ({ name, steps, limit }) => {
+  it.each(PROFILES)(`allocates less than ${limit} bytes (the budget is ${BUDGET_BYTES}) under %s`, async (_physics, profile) => {
     const r = await warmStepBytes(name, steps, profile);
     expect(r.rowsPerStep).toBeGreaterThanOrEqual(0.1);
     expect(r.windows).toBeGreaterThanOrEqual(4);
-    expect(r.bytes).toBeLessThan(LIMIT_BYTES[name]![physics]!);
-  });
-
-  // Where the budget is still open (issue 13) this is an expected failure: it turns red once a
-  // step fits it; then mark the case withinBudget.
-  (withinBudget ? it : it.fails).each(PROFILES)(`allocates less than ${BUDGET_BYTES} bytes under %s`, async (_physics, profile) => {
-    expect((await warmStepBytes(name, steps, profile)).bytes).toBeLessThan(BUDGET_BYTES);
+    expect(r.bytes).toBeLessThan(limit);
   });
 });

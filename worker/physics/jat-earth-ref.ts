@@ -91,10 +91,12 @@ export class JatTime {
 /** An angle in, its sine and cosine out (det.sincos: one argument reduction, no double crossing a call). */
 const SIN_COS = new Float64Array(2);
 
-/** JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3). */
-function rotationInto(axis: 1 | 2 | 3, angle: number, r: Mat3): Mat3 {
+/**
+ * JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3) by
+ * the angle in SIN_COS[0], which the caller writes (so that no double crosses the call).
+ */
+function rotationInto(axis: 1 | 2 | 3, r: Mat3): Mat3 {
   const sc = SIN_COS;
-  sc[0] = angle;
   det.sincos(sc);
   const s = sc[0]!;
   const c = sc[1]!;
@@ -294,8 +296,12 @@ export class JatEarthRef {
     const zeta = ((2306.2181 + (1.39656 - 1.39e-4 * t) * t + ((0.30188 - 3.44e-4 * t) + 0.017998 * dt) * dt) * dt) / arcs;
     const z = zeta + (((0.7928 + 4.11e-4 * t) + 2.05e-4 * dt) * dt * dt) / arcs;
     const theta = ((2004.3109 - (0.8533 + 2.17e-4 * t) * t - ((0.42665 + 2.17e-4 * t) + 0.041833 * dt) * dt) * dt) / arcs;
-    const inner = jatMatMulInto(rotationInto(2, theta, this.rotB), rotationInto(3, -zeta, this.rotC), this.part);
-    return jatMatMulInto(rotationInto(3, -z, this.rotA), inner, this.prec);
+    SIN_COS[0] = theta;
+    const rTheta = rotationInto(2, this.rotB);
+    SIN_COS[0] = -zeta;
+    const inner = jatMatMulInto(rTheta, rotationInto(3, this.rotC), this.part);
+    SIN_COS[0] = -z;
+    return jatMatMulInto(rotationInto(3, this.rotA), inner, this.prec);
   }
 
   /** Sets dpsi, deps and Om for the epoch (IAU 1980 theory, IERS 1996 node). */
@@ -328,8 +334,12 @@ export class JatEarthRef {
   nutMatrix(mjdTt: number): Mat3 {
     const eps = this.meanObliquity(mjdTt);
     this.nutAngles(mjdTt);
-    const inner = jatMatMulInto(rotationInto(3, -this.dpsi, this.rotB), rotationInto(1, eps, this.rotC), this.part);
-    return jatMatMulInto(rotationInto(1, -eps - this.deps, this.rotA), inner, this.nut);
+    SIN_COS[0] = -this.dpsi;
+    const rDpsi = rotationInto(3, this.rotB);
+    SIN_COS[0] = eps;
+    const inner = jatMatMulInto(rDpsi, rotationInto(1, this.rotC), this.part);
+    SIN_COS[0] = -eps - this.deps;
+    return jatMatMulInto(rotationInto(1, this.rotA), inner, this.nut);
   }
 
   /** Equation of the equinoxes [rad] with JAT's two Ω terms ("Astro Almanac 96 modified"). */
@@ -359,7 +369,10 @@ export class JatEarthRef {
   }
 
   poleMatrix(): Mat3 {
-    return jatMatMulInto(rotationInto(2, -this.x_pole, this.rotA), rotationInto(1, -this.y_pole, this.rotB), this.pole);
+    SIN_COS[0] = -this.x_pole;
+    const rx = rotationInto(2, this.rotA);
+    SIN_COS[0] = -this.y_pole;
+    return jatMatMulInto(rx, rotationInto(1, this.rotB), this.pole);
   }
 
   trueOfDate(mjdTt: number): Mat3 {
@@ -370,7 +383,8 @@ export class JatEarthRef {
   /** The ECI (J2000) → ECEF matrix for the epoch (the object's own buffer). */
   eci2ecef(epoch: JatEpoch): Mat3 {
     const tod = this.trueOfDate(epoch.MJD_TT);
-    const gha = rotationInto(3, this.gast(epoch.MJD_UT1, epoch.MJD_TT), this.rotC);
+    SIN_COS[0] = this.gast(epoch.MJD_UT1, epoch.MJD_TT);
+    const gha = rotationInto(3, this.rotC);
     return jatMatMulInto(jatMatMulInto(this.poleMatrix(), gha, this.poleGha), tod, this.ecef);
   }
 }
