@@ -24,7 +24,7 @@ import { parseScalar } from './values.js';
 const parseFiniteDouble = (text: string) => parseScalar('double', text) as number;
 
 /** An element with its direct text (whitespace-only pieces dropped, as StAX events are in OSK). */
-interface XNode {
+export interface XNode {
   readonly tag: string;
   readonly attrs: Readonly<Record<string, string>>;
   readonly children: readonly XNode[];
@@ -69,6 +69,11 @@ const isElementKey = (key: string): boolean => !key.startsWith('#') && !key.star
 
 export function readOskXml(text: string, file: string): SimConfig {
   return new OskXmlReader(text.charCodeAt(0) === 0xfeff ? text.slice(1) : text, file).read();
+}
+
+/** The element tree of a file by the fast or the checked XML path, for tests that compare them. */
+export function readXmlTree(text: string, path: 'fast' | 'checked'): XNode | undefined {
+  return new OskXmlReader(text, 'in.xml').tree(path);
 }
 
 const UTF16_LE = (b: Uint8Array) => b[0] === 0xff && b[1] === 0xfe;
@@ -122,6 +127,33 @@ function describeChar(c: string): string {
   return `${hex} (a non-character)`;
 }
 
+/** An element of the fast path whose end tag is not read yet; `pending` is its text since the last markup. */
+interface FastElement {
+  readonly tag: string;
+  readonly attrs: Record<string, string>;
+  readonly children: XNode[];
+  text: string;
+  pending: string;
+  readonly line: number;
+}
+
+// The fast path's XML: ASCII names, XML white space only, no '<' or '>' in attribute values.
+const NAME = '[A-Za-z_:][\\w.:-]*';
+const WS = '[ \\t\\r\\n]';
+const QUOTED = `(?:"[^"<>]*"|'[^'<>]*')`;
+const XML_DECLARATION = new RegExp(`^<\\?xml(?:${WS}+[A-Za-z]+${WS}*=${WS}*${QUOTED})*${WS}*\\?>`);
+/** A comment, an end tag, a start tag (name, attributes, "/"), or text. */
+const FAST_TOKEN = new RegExp(`<!--([\\s\\S]*?)-->|</(${NAME})${WS}*>|<(${NAME})((?:${WS}+${NAME}${WS}*=${WS}*${QUOTED})*)${WS}*(/?)>|([^<]+)`, 'y');
+const FAST_ATTRIBUTE = new RegExp(`${WS}+(${NAME})${WS}*=${WS}*(?:"([^"]*)"|'([^']*)')`, 'g');
+const NOT_BLANK = /[^ \t\r\n]/;
+/** An '&' that starts no entity reference decodeEntities knows, or a CDATA end outside CDATA. */
+const BAD_TEXT = /&(?!(?:lt|gt|amp|quot|apos|#[0-9]+|#x[0-9a-fA-F]+);)|\]\]>/;
+/** fast-xml-parser refuses deeper nesting; it renames or refuses names such as "__proto__" or "toString". */
+const MAX_FAST_DEPTH = 100;
+const RESERVED_NAME = (name: string): boolean => name in Object.prototype || name === 'prototype';
+/** What the parser does to the whole text first (XML's end-of-line handling). */
+const normalizeNewlines = (s: string): string => (s.indexOf('\r') < 0 ? s : s.replace(/\r\n?/g, '\n'));
+
 class OskXmlReader {
   private readonly lineStarts: number[] = [0];
   private readonly templates = new Map<string, Template>();
@@ -158,6 +190,18 @@ class OskXmlReader {
   // ---- XML level -------------------------------------------------------------------------
 
   private parse(): XNode {
+    this.checkText();
+    return this.parseFast() ?? this.parseChecked();
+  }
+
+  /** The element tree by one path (tests compare them); undefined where the fast path steps aside. */
+  tree(path: 'fast' | 'checked'): XNode | undefined {
+    this.checkText();
+    return path === 'fast' ? this.parseFast() : this.parseChecked();
+  }
+
+  /** What neither XML path checks: an empty file, forbidden characters, declarations. */
+  private checkText(): void {
     if (this.text.trim() === '') throw new OskInputError(`${this.file}: the input file is empty`);
     const forbidden = FORBIDDEN_CHAR.exec(this.text);
     if (forbidden) {
@@ -170,6 +214,83 @@ class OskXmlReader {
       const message = `DOCTYPE and ENTITY declarations are not allowed in OSK input (found <!${decl[1]})`;
       throw this.error(message, this.lineOf(decl.index));
     }
+  }
+
+  /**
+   * One pass over a file of the plain XML that OSK input is (an XML declaration, elements with
+   * quoted attributes, text, comments), building the tree the checked path builds. Anything
+   * else (CDATA, processing instructions, DOCTYPE, unusual names or spacing) and every error
+   * return undefined: the checked path then reads the file, and reports its errors.
+   * The validator and the parser take ~25 ms of a cold process for a 30 KB input; this ~3 ms.
+   */
+  private parseFast(): XNode | undefined {
+    const s = this.text;
+    const open: FastElement[] = [];
+    let root: XNode | undefined;
+    let i = XML_DECLARATION.exec(s)?.[0].length ?? 0;
+    try {
+      while (i < s.length) {
+        FAST_TOKEN.lastIndex = i;
+        const m = FAST_TOKEN.exec(s);
+        if (!m) return undefined;
+        i = FAST_TOKEN.lastIndex;
+        // Indexed, not destructured: a cold process runs this in V8's interpreter.
+        const closing = m[2];
+        const tag = m[3];
+        const text = m[6];
+        const top = open[open.length - 1];
+        if (m[1] !== undefined) continue; // a comment: the parser joins the text on both sides of it
+        if (text !== undefined) {
+          if (!top) {
+            if (NOT_BLANK.test(text)) return undefined;
+          } else if (BAD_TEXT.test(text)) return undefined;
+          else top.pending += text;
+        } else if (closing !== undefined) {
+          if (!top || top.tag !== closing) return undefined;
+          this.flushText(top);
+          open.pop();
+          const node: XNode = { tag: top.tag, attrs: top.attrs, children: top.children, text: top.text, line: top.line };
+          const parent = open[open.length - 1];
+          if (parent) parent.children.push(node);
+          else root = node;
+        } else {
+          if (root || open.length >= MAX_FAST_DEPTH || RESERVED_NAME(tag!)) return undefined;
+          const line = this.lineOf(m.index);
+          const attrs: Record<string, string> = Object.create(null) as Record<string, string>;
+          const attrText = m[4]!;
+          FAST_ATTRIBUTE.lastIndex = 0;
+          for (let a = FAST_ATTRIBUTE.exec(attrText); a; a = FAST_ATTRIBUTE.exec(attrText)) {
+            const name = a[1]!;
+            const raw = a[2] ?? a[3]!;
+            if (RESERVED_NAME(name) || Object.hasOwn(attrs, name) || BAD_TEXT.test(raw)) return undefined;
+            attrs[name] = this.decodeEntities(normalizeNewlines(raw), line);
+          }
+          if (top) this.flushText(top);
+          const element: FastElement = { tag: tag!, attrs, children: [], text: '', pending: '', line };
+          if (m[5]) {
+            const node: XNode = { tag: tag!, attrs, children: element.children, text: '', line };
+            if (top) top.children.push(node);
+            else root = node;
+          } else open.push(element);
+        }
+      }
+    } catch (e) {
+      if (e instanceof OskInputError) return undefined;
+      throw e;
+    }
+    return open.length === 0 ? root : undefined;
+  }
+
+  /** The element's text so far, as the parser hands it over: newlines normalised, entities decoded. */
+  private flushText(e: FastElement): void {
+    if (e.pending === '') return;
+    const piece = this.decodeEntities(normalizeNewlines(e.pending), e.line);
+    e.pending = '';
+    if (piece.trim() !== '') e.text += piece;
+  }
+
+  /** fast-xml-parser's validator (for its well-formedness messages), then its parser. */
+  private parseChecked(): XNode {
     const valid = XMLValidator.validate(this.text);
     if (valid !== true) {
       // A truncated file with several open elements gets a JSON list of tag names and line 1.
@@ -230,6 +351,7 @@ class OskXmlReader {
   }
 
   private decodeEntities(s: string, line: number): string {
+    if (s.indexOf('&') < 0) return s;
     return s.replace(/&([^;&\s]*);?/g, (ref, body: string) => {
       const named = PREDEFINED_ENTITIES.get(body);
       const code = /^#x[0-9a-f]+$/i.test(body)
