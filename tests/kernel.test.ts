@@ -1,5 +1,5 @@
 import { beforeEach, describe, expect, it } from 'vitest';
-import { calls, TEST_PROFILE, type Recorder } from './helpers/test-models.js';
+import { calls, TEST_PROFILE, type Diverger, type Recorder } from './helpers/test-models.js';
 import { loadSimulation, type Simulation } from '../worker/kernel/simulation.js';
 import { OskRunError } from '../worker/kernel/errors.js';
 import { SimLog, type LogMessage } from '../worker/kernel/log.js';
@@ -226,6 +226,20 @@ describe('non-finite states', () => {
     ]);
     expect(rows[6]).toBe('');
     expect(sim.state).toBe('FINISHED');
+  });
+
+  it('finds exactly the doubles Number.isFinite refuses (the probe does not call it)', () => {
+    const values: unknown[] = [NaN, Infinity, -Infinity, Number.MAX_VALUE, -Number.MAX_VALUE, Number.MIN_VALUE, -0, 0, 1.5, null, undefined, '5', true, {}, [], 10n];
+    for (const value of values) {
+      const messages: LogMessage[] = [];
+      const { sim } = load(system(models, conn, '<entry model="D" variable="x" format="%6.6f"/>'), messages);
+      sim.start();
+      sim.step();
+      (sim.instances.get('D')!.target as Diverger).x = value as number;
+      sim.finish();
+      const flagged = messages.some((m) => m.level === 'warn' && /variable x is .* at the end/.test(m.text));
+      expect(flagged, String(value)).toBe(!Number.isFinite(value));
+    }
   });
 
   it('rejects a model whose needed port is left unconnected', () => {

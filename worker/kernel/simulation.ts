@@ -371,11 +371,15 @@ const probes = new WeakMap<object, FiniteProbe>();
 function finiteProbe(cls: ModelClass): FiniteProbe {
   let probe = probes.get(cls);
   if (probe) return probe;
-  const body: string[] = [];
+  // `typeof x !== 'number' || x - x !== 0` is !Number.isFinite(x) (x - x is 0 for every finite
+  // x, NaN for NaN and ±Infinity) without a call: in a cold process the probes run in V8's
+  // interpreter and baseline code for hundreds of steps, where each call costs.
+  const body: string[] = ['let x;'];
+  const notFinite = "typeof x !== 'number' || x - x !== 0";
   for (const [field, spec] of Object.entries(cls.descriptor.variables)) {
     const key = JSON.stringify(field);
-    if (spec.type === 'double') body.push(`if (!Number.isFinite(m[${key}])) return ${key};`);
-    if (spec.type === 'double[]') body.push(`for (let i = 0, a = m[${key}]; i < a.length; i++) if (!Number.isFinite(a[i])) return ${key} + '[' + i + ']';`);
+    if (spec.type === 'double') body.push(`x = m[${key}]; if (${notFinite}) return ${key};`);
+    if (spec.type === 'double[]') body.push(`for (let i = 0, a = m[${key}]; i < a.length; i++) { x = a[i]; if (${notFinite}) return ${key} + '[' + i + ']'; }`);
   }
   body.push('return null;');
   probe = new Function('m', body.join('\n')) as FiniteProbe;
