@@ -29,6 +29,12 @@ export interface GrvFile {
 
 const INTEGER = /^[+-]?\d+$/;
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+/**
+ * A coefficient line whose four space-separated tokens are INTEGER, INTEGER, DECIMAL, DECIMAL:
+ * read with one match (a fresh process reads all 2553 lines of JGM3 in V8's interpreter).
+ * Every other line takes the token-by-token checks.
+ */
+const COEFFICIENT_LINE = /^ *([+-]?\d+) +([+-]?\d+) +([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?) +([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?) *$/;
 
 function parseInteger(text: string | undefined, what: string, source: string): number {
   if (text === undefined || !INTEGER.test(text)) throw new Error(`${source}: ${what} "${text ?? ''}" is not an integer`);
@@ -74,6 +80,14 @@ export function parseGrv(text: string, source = 'gravity file'): GrvFile {
   for (i++; ; i++) {
     const line = lines[i];
     if (line === undefined) throw new Error(`${source}: no "END Coefficients" line`);
+    const fields = COEFFICIENT_LINE.exec(line);
+    if (fields) {
+      const n = Number(fields[1]);
+      const m = Number(fields[2]);
+      if (n > degree || m > degree) throw new Error(`${source}: coefficient (${n}, ${m}) exceeds Degree ${degree}`);
+      coefficients.push({ n, m, c: Number(fields[3]), s: Number(fields[4]) });
+      continue;
+    }
     // JAT tokenises coefficient lines on spaces only (tabs stay inside tokens).
     const tokens = line.split(' ').filter((t) => t !== '');
     const first = tokens.length > 0 ? tokens[0] : line.trim();
