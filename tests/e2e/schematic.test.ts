@@ -105,10 +105,13 @@ describe('schematic and input editor', () => {
     expect(await page.locator('[data-testid="schematic-node-18_FluidFlowValve"] .badge').textContent()).toMatch(/^opening \d+ %$/);
     expect(await page.locator('[data-testid="schematic-node-20_Engine"] .badge').textContent()).toMatch(/^thrust [\d.]+ kN$/);
     if (process.env['UPDATE_SCREENSHOT']) await byId('schematic').screenshot({ path: join(ROOT, 'docs/schematic.png') });
+    const pausedAt = Number(await byId('run-state-step').textContent());
     await byId('stop-at').fill('220');
     await byId('stop-at').press('Enter');
     await ui.command(page, 'resume');
-    await poll(() => byId('run-state-state').textContent()).toBe('PAUSED');
+    // Right after the command the header may still show the first pause: wait for a later one.
+    const pausedLater = async () => (await byId('run-state-state').textContent()) === 'PAUSED' && Number(await byId('run-state-step').textContent()) > pausedAt;
+    await poll(pausedLater).toBe(true);
     const later = await lineColour('00_PureGasDat');
     expect(later).not.toBe(early);
   });
