@@ -16,7 +16,9 @@ export type MeshItem = Model | Mesh;
 export class Mesh {
   /** Passes used by the last iterationStep() (for diagnostics and tests). */
   lastPasses = 0;
-  items: MeshItem[] = [];
+  private _items: readonly MeshItem[] = [];
+  /** items[i] as a sub mesh, or null for a model: tested once here, not by instanceof twice a pass. */
+  private subMeshes: readonly (Mesh | null)[] = [];
   /** The item being called; left set only when a call threw, so the failing model can be named. */
   active: MeshItem | null = null;
 
@@ -26,24 +28,36 @@ export class Mesh {
     private readonly log: SimLog,
   ) {}
 
+  get items(): readonly MeshItem[] {
+    return this._items;
+  }
+
+  set items(items: readonly MeshItem[]) {
+    this._items = items;
+    this.subMeshes = items.map((it) => (it instanceof Mesh ? it : null));
+  }
+
   /** 0 = converged (or gave up after MAX_MESH_PASSES, as OSK does), 1 = a model failed. */
   iterationStep(): number {
-    const items = this.items;
+    const items = this._items;
+    const subMeshes = this.subMeshes;
     for (let pass = 0; pass < MAX_MESH_PASSES; pass++) {
       this.lastPasses = pass + 1;
       for (let i = items.length - 1; i >= 0; i--) {
         const item = items[i]!;
+        const sub = subMeshes[i];
         this.active = item;
         // A sub-mesh runs its whole iteration inside the parent's backward pass.
-        const r = item instanceof Mesh ? item.iterationStep() : item.backIterStep();
+        const r = sub ? sub.iterationStep() : (item as Model).backIterStep();
         if (r === 1) {
           this.log.error(`Mesh '${this.name}': backiteration step error in '${item.name}'.`, this.name);
           return this.done(1);
         }
       }
       let converged = true;
-      for (const item of items) {
-        if (item instanceof Mesh) continue;
+      for (let i = 0; i < items.length; i++) {
+        if (subMeshes[i]) continue;
+        const item = items[i] as Model;
         this.active = item;
         const r = item.iterationStep();
         if (r === 1) {
