@@ -193,24 +193,17 @@ export function javaPowIntStored(n: number): void {
   else if (n === 1) IO[0] = x;
   else if (n === 2) IO[0] = x * x;
   else {
-    // twoProd written out (and x split once): a call would box its doubles.
-    let t = SPLIT * x;
-    const xh = t - (t - x);
-    const xl = x - xh;
-    let hi = x;
-    let lo = 0;
-    for (let k = 1; k < n; k++) {
-      const p = hi * x;
-      t = SPLIT * hi;
-      const hh = t - (t - hi);
-      const hl = hi - hh;
-      const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
-      hi = p + e;
-      lo = e - (hi - p);
-    }
-    // The splitting overflows to NaN for huge or infinite x; Math.pow gets those right.
-    IO[0] = Number.isFinite(hi) ? hi : det.pow(x, n);
+    const powers = carriedPowers(n);
+    javaPowersStored(n, powers);
+    IO[0] = powers[n]!;
   }
+}
+
+/** Scratch for the powers javaPowInt and javaPowSeries need, grown (once) for a larger n. */
+let carried = new Float64Array(16);
+function carriedPowers(n: number): Float64Array {
+  if (carried.length <= n) carried = new Float64Array(n + 1);
+  return carried;
 }
 
 /**
@@ -231,20 +224,10 @@ export function javaPowSeriesStored(c: readonly number[]): void {
   let s = 0;
   if (n > 0) s = 0 + c[0]! * 1;
   if (n > 1) s = s + c[1]! * x;
-  let t = SPLIT * x;
-  const xh = t - (t - x);
-  const xl = x - xh;
-  let hi = x;
-  let lo = 0;
-  for (let i = 2; i < n; i++) {
-    const p = hi * x;
-    t = SPLIT * hi;
-    const hh = t - (t - hi);
-    const hl = hi - hh;
-    const e = hh * xh - p + hh * xl + hl * xh + hl * xl + lo * x;
-    hi = p + e;
-    lo = e - (hi - p);
-    s = s + c[i]! * (Number.isFinite(hi) ? hi : det.pow(x, i));
+  if (n > 2) {
+    const powers = carriedPowers(n - 1);
+    javaPowersStored(n - 1, powers);
+    for (let i = 2; i < n; i++) s = s + c[i]! * powers[i]!;
   }
   IO[0] = s;
 }
