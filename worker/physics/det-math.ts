@@ -76,23 +76,21 @@ const PIO2_3T = 8.47842766036889956997e-32;
 const REDUCED = new Float64Array(2);
 
 /** Cody–Waite reduction of IO[0] by n·π/2 in three steps, as far as cancellation needs (fdlibm __ieee754_rem_pio2). */
-function reduceMedium(): number {
+function reduceMedium(j: number): number {
   const x = IO[0]!;
   const n = Math.round(x * INVPIO2);
   let r = x - n * PIO2_1;
   let w = n * PIO2_1T;
-  F64[0] = x;
-  const j = (U32[1]! >> 20) & 0x7ff;
+  // fdlibm goes on while y0's exponent field is more than 16 (then 49) below x's, j: y0 is
+  // below 2^(j − 1023 − 16) (then 2^(j − 1023 − 49)), a power of two from POW2.
   let y0 = r - w;
-  F64[0] = y0;
-  if (j - ((U32[1]! >> 20) & 0x7ff) > 16) {
+  if (Math.abs(y0) < POW2[j - 15]!) {
     let t = r;
     w = n * PIO2_2;
     r = t - w;
     w = n * PIO2_2T - (t - r - w);
     y0 = r - w;
-    F64[0] = y0;
-    if (j - ((U32[1]! >> 20) & 0x7ff) > 49) {
+    if (Math.abs(y0) < POW2[j - 48]!) {
       t = r;
       w = n * PIO2_3;
       r = t - w;
@@ -123,21 +121,25 @@ function reduceBy(k: number): number {
   return -k;
 }
 
-/** Quadrant of IO[0] with the remainder in REDUCED, for π/4 < |IO[0]| < 2^19·π/2. */
+/**
+ * Quadrant of IO[0] with the remainder in REDUCED, for π/4 < |IO[0]| < 2^19·π/2. reduceMedium
+ * gets x's exponent field (11 bits: a small integer crosses a call unboxed, a high word may not).
+ */
 function reduce(): number {
   F64[0] = IO[0]!;
   const ix = U32[1]! & 0x7fffffff;
+  const j = ix >> 20;
   if (ix <= 0x400f6a7a) {
     // |x| ≤ 5π/4
-    if ((ix & 0xfffff) === 0x921fb) return reduceMedium(); // near a multiple of π/2: cancellation
+    if ((ix & 0xfffff) === 0x921fb) return reduceMedium(j); // near a multiple of π/2: cancellation
     return reduceBy(ix <= 0x4002d97c ? 1 : 2);
   }
   if (ix <= 0x401c463b) {
     // |x| ≤ 9π/4
-    if (ix <= 0x4015fdbc) return ix === 0x4012d97c ? reduceMedium() : reduceBy(3);
-    return ix === 0x401921fb ? reduceMedium() : reduceBy(4);
+    if (ix <= 0x4015fdbc) return ix === 0x4012d97c ? reduceMedium(j) : reduceBy(3);
+    return ix === 0x401921fb ? reduceMedium(j) : reduceBy(4);
   }
-  return reduceMedium();
+  return reduceMedium(j);
 }
 
 /**
