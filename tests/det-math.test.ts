@@ -51,9 +51,10 @@ const uniform =
 /** Any double at all, every exponent equally likely (subnormals, ∞ and NaN included). */
 const anyBits: Source = (next) => fromBits(next(), next());
 const positiveBits: Source = (next) => fromBits(next() & 0x7fffffff, next());
-/** Within a few ulps of k·π/2, where the argument reduction cancels most. */
+/** Within a few ulps of k·π/2 (|k| < 1000, every fifth up to 2^19: the medium reduction's whole range), where the argument reduction cancels most. */
 const nearHalfPi: Source = (next) => {
-  const base = Math.round(((next() % 2000) - 1000)) * (Math.PI / 2);
+  const k = next() % 5 === 0 ? (next() % 2 ** 20) - 2 ** 19 : (next() % 2000) - 1000;
+  const base = k * (Math.PI / 2);
   F64[0] = base;
   U32[0] = (U32[0]! + (next() % 64) - 32) >>> 0;
   return F64[0]!;
