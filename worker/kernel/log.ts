@@ -12,8 +12,11 @@ export type LogSink = (m: LogMessage) => void;
 
 export class SimLog {
   private readonly sinks: LogSink[] = [];
-  /** Repeated identical warnings (e.g. the JKC index warning every step) are counted, not stored. */
-  private readonly counts = new Map<string, number>();
+  /**
+   * Repeated identical warnings (e.g. the JKC index warning every step) are counted, not stored:
+   * by source, then text (no key string is built for a warning that repeats every step).
+   */
+  private readonly counts = new Map<string, Map<string, number>>();
 
   constructor(private readonly minLevel: LogLevel = 'info') {}
 
@@ -23,6 +26,11 @@ export class SimLog {
       const i = this.sinks.indexOf(sink);
       if (i >= 0) this.sinks.splice(i, 1);
     };
+  }
+
+  /** Whether a message of this level is written at all: a hot caller need not build one that is not. */
+  enabled(level: LogLevel): boolean {
+    return RANK[level] >= RANK[this.minLevel];
   }
 
   debug(text: string, source?: string): void {
@@ -43,24 +51,32 @@ export class SimLog {
    * first time only, then counted, so a long run does not flood the log or grow memory.
    */
   warnOnce(text: string, source?: string): void {
-    const key = `${source ?? ''}\u0000${text}`;
-    const n = this.counts.get(key) ?? 0;
-    this.counts.set(key, n + 1);
+    const from = source ?? '';
+    let texts = this.counts.get(from);
+    if (!texts) this.counts.set(from, (texts = new Map()));
+    const n = texts.get(text) ?? 0;
+    texts.set(text, n + 1);
     if (n === 0) this.write('warn', `${text} (reported once; repeats are counted)`, source);
   }
 
-  /** The counted warnings (for a snapshot, so a restored run does not report them again). */
+  /** The counted warnings as [source NUL text, count] (for a snapshot, so a restored run does not report them again). */
   repeats(): [string, number][] {
-    return [...this.counts];
+    return [...this.counts].flatMap(([from, texts]) => [...texts].map(([text, n]): [string, number] => [`${from}\u0000${text}`, n]));
   }
 
   restoreRepeats(entries: readonly (readonly [string, number])[]): void {
     this.counts.clear();
-    for (const [key, n] of entries) this.counts.set(key, n);
+    for (const [key, n] of entries) {
+      const cut = key.indexOf('\u0000');
+      const from = cut < 0 ? '' : key.slice(0, cut);
+      let texts = this.counts.get(from);
+      if (!texts) this.counts.set(from, (texts = new Map()));
+      texts.set(key.slice(cut + 1), n);
+    }
   }
 
   repeatCount(text: string, source?: string): number {
-    return this.counts.get(`${source ?? ''}\u0000${text}`) ?? 0;
+    return this.counts.get(source ?? '')?.get(text) ?? 0;
   }
 
   private write(level: LogLevel, text: string, source?: string): void {

@@ -77,8 +77,10 @@ export function jouleKelvinStored(log: SimLog | undefined): void {
   // Σ_i KOEFF[i][j]·T^i of the two nodes, each summed from i = 0 as the reference does.
   let p1 = 0;
   let p2 = 0;
-  for (let i = 0; i < POWERS; i++) p1 = p1 + jkcParam(i, lo, log) * T_POWERS[i]!;
-  for (let i = 0; i < POWERS; i++) p2 = p2 + jkcParam(i, lo + 1, log) * T_POWERS[i]!;
+  // jkcParam only off the table's valid nodes (it warns there): a call returns its double boxed.
+  const direct = lo > 0 && lo + 1 < NODES;
+  for (let i = 0; i < POWERS; i++) p1 = p1 + (direct ? KOEFF[i]![lo]! : jkcParam(i, lo, log)) * T_POWERS[i]!;
+  for (let i = 0; i < POWERS; i++) p2 = p2 + (direct ? KOEFF[i]![lo + 1]! : jkcParam(i, lo + 1, log)) * T_POWERS[i]!;
   const jkc = p1 + ((p2 - p1) * (pBar - (node - 1) * NODE_STEP_BAR)) / NODE_STEP_BAR;
   JKC_IO[0] = jkc * -1.0;
 }

@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_AGAIN, STEP_OK } from '../../kernel/model.js';
 import { nasaAtmosphere } from '../../physics/atmosphere.js';
-import { javaPow, javaPowers } from '../../physics/java-pow.js';
+import { IO as JAVA_POW_IO, javaPow, javaPowers, javaPowersStored } from '../../physics/java-pow.js';
 
 /** OSK's GLoad.load(): a constant 9.81 m/s². */
 const G_LOAD = 9.81;
@@ -33,9 +33,14 @@ const NEWTON_MAX_ITER = 100;
  */
 const OF_POWERS = new Float64Array(7);
 
-/** Characteristic velocity [m/s] of the mixture at the O/F in OF_POWERS (CEA fit for ~20 bar chamber pressure). */
-function characteristicVelocity(p: Float64Array): number {
-  return -0.1481 * p[6]! + 4.3126 * p[5]! - 50.87 * p[4]! + 309.5 * p[3]! - 1011.1 * p[2]! + 1549.9 * p[1]! + 880.12;
+/**
+ * The fits at the O/F whose powers are in p, into out: the characteristic velocity c* [m/s] of
+ * the mixture (CEA fit for ~20 bar chamber pressure) and the isentropic exponent κ of the
+ * combustion gas. Written into out, not returned: a call V8 does not inline boxes its result.
+ */
+function evaluateFits(p: Float64Array, out: { cstar: number; k: number }): void {
+  out.cstar = -0.1481 * p[6]! + 4.3126 * p[5]! - 50.87 * p[4]! + 309.5 * p[3]! - 1011.1 * p[2]! + 1549.9 * p[1]! + 880.12;
+  out.k = -7e-7 * p[6]! - 0.0001 * p[5]! + 0.0034 * p[4]! - 0.0324 * p[3]! + 0.1493 * p[2]! - 0.3251 * p[1]! + 1.5081;
 }
 
 /**
@@ -52,16 +57,12 @@ export const OF_FIT_RANGE: readonly [number, number] = [0.5, 4.0];
  * the heat released scales with the limiting propellant's share of the mass, and c* with the
  * square root of the chamber temperature — 1/(1+O/F) fuel-limited, O/F/(1+O/F) oxidizer-limited.
  */
-function beyondFitRange(of: number): { cstar: number; k: number } {
+function beyondFitRange(of: number, out: { cstar: number; k: number }): void {
   const edge = of < OF_FIT_RANGE[0] ? OF_FIT_RANGE[0] : OF_FIT_RANGE[1];
   const share = (x: number) => (of < OF_FIT_RANGE[0] ? x / (1 + x) : 1 / (1 + x));
   javaPowers(edge, 6, OF_POWERS);
-  return { cstar: characteristicVelocity(OF_POWERS) * Math.sqrt(share(of) / share(edge)), k: isentropicExponent(OF_POWERS) };
-}
-
-/** Isentropic exponent of the combustion gas at the O/F in OF_POWERS. */
-function isentropicExponent(p: Float64Array): number {
-  return -7e-7 * p[6]! - 0.0001 * p[5]! + 0.0034 * p[4]! - 0.0324 * p[3]! + 0.1493 * p[2]! - 0.3251 * p[1]! + 1.5081;
+  evaluateFits(OF_POWERS, out);
+  out.cstar = out.cstar * Math.sqrt(share(of) / share(edge));
 }
 
 /**
@@ -169,12 +170,12 @@ export class Engine extends defineModel({
     this.pin1 = this.inputPortOxidizer.pressure;
     this.pc = 0.5 * (this.pin0 + this.pin1);
     if (this.ctx.quirks.engineFitsUnbounded || (this.OF >= OF_FIT_RANGE[0] && this.OF <= OF_FIT_RANGE[1])) {
-      javaPowers(this.OF, 6, OF_POWERS);
-      this.cstar = characteristicVelocity(OF_POWERS);
-      this.k = isentropicExponent(OF_POWERS);
+      JAVA_POW_IO[0] = this.OF;
+      javaPowersStored(6, OF_POWERS);
+      evaluateFits(OF_POWERS, this);
     } else {
       this.ctx.log.warnOnce(`Engine: mixture ratio OF outside the c* and k fits' range ${OF_FIT_RANGE.join('–')}: c* extrapolated as a diluted mixture, k held at the range edge`, this.name);
-      ({ cstar: this.cstar, k: this.k } = beyondFitRange(this.OF));
+      beyondFitRange(this.OF, this);
     }
     const k = this.k;
     this.pe = this.newton(k, this.areaRatio, this.pc);

@@ -80,7 +80,7 @@ export class FilterT1 extends defineModel(
     this.alfa = ALPHA_IO[0]!;
     this.housingHeat();
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
-    if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);
+    if (dT > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);
     this.pout = this.pin - dp;
     this.tout = this.tin + dT;
     this.writeOutlet(fluid);

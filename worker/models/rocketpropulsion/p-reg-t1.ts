@@ -94,7 +94,7 @@ export class PRegT1 extends defineModel(
     this.housingHeat(); // at tstatin = tout
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     this.tout = this.tout + dT;
-    if (dT > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in press. regulator '${this.name}'`, this.name);
+    if (dT > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in press. regulator '${this.name}'`, this.name);
     this.writeOutlet(fluid);
     return STEP_OK;
   }

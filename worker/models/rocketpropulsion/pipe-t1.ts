@@ -153,7 +153,8 @@ export class PipeT1 extends defineModel(
     this.tstatin = this.tin;
     this.march(Math.PI);
     this.tout = this.tstatin;
-    if (this.tout - this.tin > 10.0) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
+    // Checked first: in a burn this holds every iteration, and a message nobody reads is still a new string.
+    if (this.tout - this.tin > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
     this.writeOutlet(fluid);
     return STEP_OK;
   }

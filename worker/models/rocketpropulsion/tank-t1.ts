@@ -15,7 +15,7 @@ import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_ERROR, STEP_OK,
 import type { FluidPort } from '../../kernel/ports.js';
 import { DEqSys, DEQ_TOLERANCE_TOO_SMALL } from '../../physics/deqsys.js';
 import { heliumState, updateHelium, CP_HELIUM, CV_HELIUM, R_HELIUM } from '../../physics/helium.js';
-import { IO as JAVA_POW_IO, javaPowInt, javaPowSeriesStored, javaPowers, javaPowersStored } from '../../physics/java-pow.js';
+import { IO as JAVA_POW_IO, javaPowIntStored, javaPowSeriesStored, javaPowersStored } from '../../physics/java-pow.js';
 import * as det from '../../physics/det-math.js';
 
 /** Specific gas constant of N2O4 vapour [J/(kg·K)]. */
@@ -154,7 +154,9 @@ function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): vo
   const tGas = y[s.gasT]!;
   const tLiq = y[s.liqT]!;
   const len = t.charLen;
-  const len3 = javaPowInt(len, 3);
+  JAVA_POW_IO[0] = len;
+  javaPowIntStored(3);
+  const len3 = JAVA_POW_IO[0]!;
   const nueGas2 = t.nueGas * t.nueGas;
   const nueLiq2 = t.nueLiq * t.nueLiq;
   SURFACE_AREA[0] = t.outerGasArea;
@@ -663,7 +665,8 @@ export class TankT1 extends defineModel({
     // Transport properties.
     const etaVapour = (-1.241265 + 8.57137e-3 * tGas) * 1e-5;
     const tl = LIQUID_T_POWERS;
-    javaPowers(tLiq, 4, tl);
+    JAVA_POW_IO[0] = tLiq;
+    javaPowersStored(4, tl);
     const tLiq2 = tLiq * tLiq;
     let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * tLiq2;
     etaLiq = etaLiq - 3.234e-10 * tl[3]! + 1.966e-13 * tl[4]!;
@@ -707,8 +710,13 @@ export class TankT1 extends defineModel({
     const tLiq2 = tLiq * tLiq;
     const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * tLiq2;
     let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * tLiq2;
-    etaLiq = etaLiq - 1.40667e-6 * javaPowInt(tLiq, 3);
-    etaLiq = det.pow(10, etaLiq);
+    JAVA_POW_IO[0] = tLiq;
+    javaPowIntStored(3);
+    etaLiq = etaLiq - 1.40667e-6 * JAVA_POW_IO[0]!;
+    det.IO[0] = 10;
+    det.IO[1] = etaLiq;
+    det.powStored();
+    etaLiq = det.IO[0]!;
     t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * tLiq2;
     const prGas = (CP_HELIUM * he.eta) / he.lambda;
     const prLiq = (t.cpLiq * etaLiq) / lamLiq;

@@ -26,6 +26,8 @@ const MJD_2000 = 51544;
 const MIN_DISPLACEMENT = 0.0000001;
 /** The Celestia socket port of the original 3.7 (SimVisThread). */
 const CELESTIA_PORT = 1520;
+/** Where in the step the classical Runge–Kutta stages sit, as fractions of dt. */
+const RK4_FRACTIONS = [0, 0.5, 0.5, 1];
 
 /**
  * `quirks.structureSemiImplicitEuler`: OSK 3.7's `integratorTimeStep` is written as RK4, but its
@@ -116,6 +118,8 @@ export class ScStructure extends defineModel({
   private readonly totalAcc = [0, 0, 0];
   /** RK4 work arrays: stage state (r, v) and the four rates of r and of v. */
   private readonly stageR = [0, 0, 0];
+  private stageTime = 0;
+  private stageMass = 0;
   private readonly stageV = [0, 0, 0];
   private readonly kr: number[][] = [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]];
   private readonly kv: number[][] = [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]];
@@ -259,9 +263,11 @@ export class ScStructure extends defineModel({
   }
 
   /** Acceleration at a stage: gravity of the linked field (or the subscribed one) plus F/m along the thrust direction. */
-  private stageAcceleration(r: ArrayLike<number>, v: ArrayLike<number>, t: number, mass: number, out: number[]): void {
+  /** The acceleration at r, v at the time stageTime with the mass stageMass (fields: no double crosses the call). */
+  private stageAcceleration(r: ArrayLike<number>, v: ArrayLike<number>, out: number[]): void {
+    const mass = this.stageMass;
     this.gravityField ??= this.ctx.models.find(isGravityField) ?? null;
-    const g = this.gravityField ? this.gravityField.gravityAccelerationEci(r, t, this.stageG) : this.subscribedGravity(this.stageG);
+    const g = this.gravityField ? this.gravityField.gravityAccelerationEci(r, this.stageTime, this.stageG) : this.subscribedGravity(this.stageG);
     const f = this.thrustMag === 0.0 || !(mass > 0) ? 0 : this.thrustMag / mass;
     const dir = f === 0 ? null : this.thrustDirection(r, v, this.thrustDir);
     for (let i = 0; i < 3; i++) out[i] = g[i]! + (dir ? dir[i]! * f : 0);
@@ -279,15 +285,16 @@ export class ScStructure extends defineModel({
     const v = this.scVelocityECI;
     const { stageR: sr, stageV: sv, kr, kv } = this;
     const m0 = this.stepStartMass;
-    const fractions = [0, 0.5, 0.5, 1];
     for (let s = 0; s < 4; s++) {
-      const h = fractions[s]! * dt;
+      const h = RK4_FRACTIONS[s]! * dt;
       for (let i = 0; i < 3; i++) {
         sr[i] = s === 0 ? r[i]! : r[i]! + h * kr[s - 1]![i]!;
         sv[i] = s === 0 ? v[i]! : v[i]! + h * kv[s - 1]![i]!;
       }
       for (let i = 0; i < 3; i++) kr[s]![i] = sv[i]!;
-      this.stageAcceleration(sr, sv, time + h, m0 + massRate * h, kv[s]!);
+      this.stageTime = time + h;
+      this.stageMass = m0 + massRate * h;
+      this.stageAcceleration(sr, sv, kv[s]!);
     }
     for (let i = 0; i < 3; i++) {
       r[i] = r[i]! + (dt / 6) * (kr[0]![i]! + 2 * kr[1]![i]! + 2 * kr[2]![i]! + kr[3]![i]!);
