@@ -43,7 +43,7 @@ if (U32[1] !== 0x3ff00000) throw new Error('det-math: big-endian doubles are not
  * rounds), without writing a word and reading the double back, which stalls store forwarding
  * (~5 ns on the critical path each).
  */
-const POW2 = new Float64Array(2048);
+export const POW2 = new Float64Array(2048);
 POW2[1024] = 1;
 for (let k = 1; k < 1024; k++) POW2[1024 + k] = POW2[1023 + k]! * 2;
 for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
@@ -54,7 +54,7 @@ for (let k = 1; k <= 1024; k++) POW2[1024 - k] = POW2[1025 - k]! / 2;
  * argument and result into a fresh heap number, a typed array slot does not. Callers too large
  * for V8 to inline the wrappers into (helium's properties) use IO and the `…Stored` bodies
  * themselves: `IO[0] = x; IO[1] = y; powStored();` leaves x^y in IO[0] (powFromBase: several
- * exponents of one base).
+ * exponents of one base), `IO[0] = a; sincos(IO);` sin a and cos a in IO[0] and IO[1].
  */
 export const IO = new Float64Array(2);
 
@@ -608,11 +608,6 @@ const POW_BASE = new Float64Array(3);
 export function powStored(): void {
   POW_BASE[0] = IO[0]!;
   if (powSpecial(POW_BASE)) return;
-  const y = IO[1]!;
-  if (POW_BASE[0] === 2 && y >= -1024 && y <= 1023 && Math.trunc(y) === y) {
-    IO[0] = POW2[(1024 + y) | 0]!; // 2^k, exact in fdlibm too (the Java powers' scale factors)
-    return;
-  }
   log2Base(POW_BASE);
   exp2Base(POW_BASE);
 }

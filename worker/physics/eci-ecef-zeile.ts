@@ -73,8 +73,6 @@ const U_DOT = zeroMat3();
 const U_V = [0, 0, 0];
 const U_DOT_R = [0, 0, 0];
 const TIMES: ZeileTimes = { jd2000Ut1: 0, gmst: 0 };
-/** sin and cos of one angle from one argument reduction, with no double crossing a call (det.sincos). */
-const SIN_COS = new Float64Array(2);
 const NO_OPTIONS: ZeileOptions = {};
 
 export interface ZeileOptions {
@@ -119,7 +117,7 @@ export function zeileEciToEcef(
   zeta = arcsecToRad(zeta, pi);
   th = arcsecToRad(th, pi);
   z = arcsecToRad(z, pi);
-  const sc = SIN_COS;
+  const sc = det.IO;
   sc[0] = z;
   det.sincos(sc);
   const sz = sc[0]!;

@@ -24,7 +24,7 @@ export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] 
   const b = a * Math.sqrt(1.0 - eSq);
   const ePrimeSq = (a * a - b * b) / (b * b);
   const p = Math.sqrt(x * x + y * y);
-  const sc = SIN_COS;
+  const sc = det.IO;
   sc[0] = det.atan((z * a) / (p * b));
   det.sincos(sc);
   const sinTheta = sc[0]!;
@@ -41,6 +41,3 @@ export function bowringLatLonAlt(x: number, y: number, z: number, out: number[] 
   out[2] = p / sc[1]! - n;
   return out;
 }
-
-/** sin and cos of one angle from one argument reduction (det.sincos), with no double crossing a call. */
-const SIN_COS = new Float64Array(2);

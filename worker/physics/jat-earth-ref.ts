@@ -88,15 +88,12 @@ export class JatTime {
   }
 }
 
-/** An angle in, its sine and cosine out (det.sincos: one argument reduction, no double crossing a call). */
-const SIN_COS = new Float64Array(2);
-
 /**
  * JAT's RotationMatrix(axis, angle) into `r`: the frame rotation about x (1), y (2) or z (3) by
- * the angle in SIN_COS[0], which the caller writes (so that no double crosses the call).
+ * the angle in det.IO[0], which the caller writes (so that no double crosses the call).
  */
 function rotationInto(axis: 1 | 2 | 3, r: Mat3): Mat3 {
-  const sc = SIN_COS;
+  const sc = det.IO;
   det.sincos(sc);
   const s = sc[0]!;
   const c = sc[1]!;
@@ -296,11 +293,11 @@ export class JatEarthRef {
     const zeta = ((2306.2181 + (1.39656 - 1.39e-4 * t) * t + ((0.30188 - 3.44e-4 * t) + 0.017998 * dt) * dt) * dt) / arcs;
     const z = zeta + (((0.7928 + 4.11e-4 * t) + 2.05e-4 * dt) * dt * dt) / arcs;
     const theta = ((2004.3109 - (0.8533 + 2.17e-4 * t) * t - ((0.42665 + 2.17e-4 * t) + 0.041833 * dt) * dt) * dt) / arcs;
-    SIN_COS[0] = theta;
+    det.IO[0] = theta;
     const rTheta = rotationInto(2, this.rotB);
-    SIN_COS[0] = -zeta;
+    det.IO[0] = -zeta;
     const inner = jatMatMulInto(rTheta, rotationInto(3, this.rotC), this.part);
-    SIN_COS[0] = -z;
+    det.IO[0] = -z;
     return jatMatMulInto(rotationInto(3, this.rotA), inner, this.prec);
   }
 
@@ -320,10 +317,10 @@ export class JatEarthRef {
     const c = NUTATION_TERMS;
     for (let i = 0; i < c.length; i += NUTATION_WIDTH) {
       const arg = (c[i]! * l + c[i + 1]! * lp + c[i + 2]! * f + c[i + 3]! * d + c[i + 4]! * om) * ARCSEC2RAD;
-      SIN_COS[0] = arg;
-      det.sincos(SIN_COS);
-      dpsi += (c[i + 5]! + c[i + 6]! * t) * SIN_COS[0]!;
-      deps += (c[i + 7]! + c[i + 8]! * t) * SIN_COS[1]!;
+      det.IO[0] = arg;
+      det.sincos(det.IO);
+      dpsi += (c[i + 5]! + c[i + 6]! * t) * det.IO[0]!;
+      deps += (c[i + 7]! + c[i + 8]! * t) * det.IO[1]!;
     }
     this.dpsi = 1.0e-5 * dpsi * ARCSEC2RAD;
     this.deps = 1.0e-5 * deps * ARCSEC2RAD;
@@ -334,11 +331,11 @@ export class JatEarthRef {
   nutMatrix(mjdTt: number): Mat3 {
     const eps = this.meanObliquity(mjdTt);
     this.nutAngles(mjdTt);
-    SIN_COS[0] = -this.dpsi;
+    det.IO[0] = -this.dpsi;
     const rDpsi = rotationInto(3, this.rotB);
-    SIN_COS[0] = eps;
+    det.IO[0] = eps;
     const inner = jatMatMulInto(rDpsi, rotationInto(1, this.rotC), this.part);
-    SIN_COS[0] = -eps - this.deps;
+    det.IO[0] = -eps - this.deps;
     return jatMatMulInto(rotationInto(1, this.rotA), inner, this.nut);
   }
 
@@ -369,9 +366,9 @@ export class JatEarthRef {
   }
 
   poleMatrix(): Mat3 {
-    SIN_COS[0] = -this.x_pole;
+    det.IO[0] = -this.x_pole;
     const rx = rotationInto(2, this.rotA);
-    SIN_COS[0] = -this.y_pole;
+    det.IO[0] = -this.y_pole;
     return jatMatMulInto(rx, rotationInto(1, this.rotB), this.pole);
   }
 
@@ -383,7 +380,7 @@ export class JatEarthRef {
   /** The ECI (J2000) → ECEF matrix for the epoch (the object's own buffer). */
   eci2ecef(epoch: JatEpoch): Mat3 {
     const tod = this.trueOfDate(epoch.MJD_TT);
-    SIN_COS[0] = this.gast(epoch.MJD_UT1, epoch.MJD_TT);
+    det.IO[0] = this.gast(epoch.MJD_UT1, epoch.MJD_TT);
     const gha = rotationInto(3, this.rotC);
     return jatMatMulInto(jatMatMulInto(this.poleMatrix(), gha, this.poleGha), tod, this.ecef);
   }

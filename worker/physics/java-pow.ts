@@ -25,18 +25,6 @@ const MIN_X = det.pow(2, -1000);
 const MAX_X = det.pow(2, 1000);
 
 /**
- * 2^m for the exponents ddExp scales by (|m| ≤ 1022), by exact doubling and halving: what
- * det.pow(2, m) gives, without a call that boxes its doubles.
- */
-const POWERS_OF_TWO_BIAS = 1074;
-const POWERS_OF_TWO = new Float64Array(2 * POWERS_OF_TWO_BIAS + 1);
-POWERS_OF_TWO[POWERS_OF_TWO_BIAS] = 1;
-for (let m = 1; m <= POWERS_OF_TWO_BIAS; m++) {
-  POWERS_OF_TWO[POWERS_OF_TWO_BIAS + m] = POWERS_OF_TWO[POWERS_OF_TWO_BIAS + m - 1]! * 2;
-  POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m] = POWERS_OF_TWO[POWERS_OF_TWO_BIAS - m + 1]! / 2;
-}
-
-/**
  * Arguments and results of the …Stored bodies: the exported functions are a store, a call and a
  * load, small enough for V8 to inline at every call site, so that no double crosses the call of
  * the large body (which would box each one). Callers that V8 does not let inline even the wrapper
@@ -169,7 +157,7 @@ function ddExp(): void {
   const tl = EXP_LO[j]!;
   ddMul(th, tl, R[0], R[1]);
   ddAdd(th, tl, R[0], R[1]);
-  const p = POWERS_OF_TWO[(k - j) / EXP_TABLE_SIZE + POWERS_OF_TWO_BIAS]!;
+  const p = det.POW2[(k - j) / EXP_TABLE_SIZE + 1024]!; // 2^m, |m| ≤ 1022 (a call would box it)
   R[0] *= p;
   R[1] *= p;
 }

@@ -119,12 +119,9 @@ export class OSKGravityModel extends defineModel({
   }
 }
 
-/** sin and cos of one angle from one argument reduction (det.sincos), with no double crossing a call. */
-const SIN_COS = new Float64Array(2);
-
 /** R3(angle)·m into out: the Earth-fixed frame turned further by `angle` about its z axis. */
 function turnedAboutZ(m: Mat3, angle: number, out: Mat3): Mat3 {
-  const sc = SIN_COS;
+  const sc = det.IO;
   sc[0] = angle;
   det.sincos(sc);
   const s = sc[0]!;
