@@ -7,6 +7,7 @@ import type { Access, PortFields, PortSpec, VariableFields } from '../../kernel/
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
 import { heliumState } from '../../physics/helium.js';
+import { ALPHA_IO, gasWallAlphaStored } from '../../physics/gas-heat-transfer.js';
 
 /**
  * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
@@ -93,6 +94,18 @@ export abstract class GasLineElement extends Model {
     this.tout = this.tin;
     this.writeOutlet(fluid);
     return STEP_OK;
+  }
+
+  /**
+   * alfa, the wall-to-gas coefficient at the Reynolds number the caller wrote into ALPHA_IO[0],
+   * for this line's diameter and length and its gas state. Re comes in the array, not as an
+   * argument: a call V8 does not inline boxes every double it passes.
+   */
+  protected updateAlfa(): void {
+    ALPHA_IO[1] = this.innerDiameter;
+    ALPHA_IO[2] = this.length;
+    gasWallAlphaStored(this.gas, this.ctx.log, this.name, this.ctx.quirks);
+    this.alfa = ALPHA_IO[0]!;
   }
 
   /**

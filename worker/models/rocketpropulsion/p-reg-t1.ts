@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
 import { CP_HELIUM, updateHelium } from '../../physics/helium.js';
-import { ALPHA_IO, gasWallAlphaStored, heatToGas } from '../../physics/gas-heat-transfer.js';
+import { ALPHA_IO, heatToGas } from '../../physics/gas-heat-transfer.js';
 import { JKC_IO, jouleKelvinStored } from '../../physics/helium-jkc.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 
@@ -87,10 +87,7 @@ export class PRegT1 extends defineModel(
     updateHelium(he);
     const v = (this.mfin * 4) / (d * d * Math.PI * he.rho);
     ALPHA_IO[0] = (v * d) / he.nue;
-    ALPHA_IO[1] = d;
-    ALPHA_IO[2] = this.length;
-    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
-    this.alfa = ALPHA_IO[0]!;
+    this.updateAlfa();
     this.housingHeat(); // at tstatin = tout
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     this.tout = this.tout + dT;

@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, STEP_OK } from '../../kernel/model.js';
 import { CP_HELIUM, updateHelium } from '../../physics/helium.js';
-import { ALPHA_IO, gasWallAlphaStored, marchWallHeat } from '../../physics/gas-heat-transfer.js';
+import { ALPHA_IO, marchWallHeat } from '../../physics/gas-heat-transfer.js';
 import { GasLineElement, MIN_FLOW, UP_BACKITER_VARIABLES, GAS_LINE_PORTS, LINE_GEOMETRY_VARIABLES, lineStateVariables } from './gas-boundary.js';
 import * as det from '../../physics/det-math.js';
 
@@ -146,10 +146,7 @@ export class PipeT1 extends defineModel(
     this.pout = this.pin - (he.rho / 2) * (v * v) * zeta;
 
     ALPHA_IO[0] = re;
-    ALPHA_IO[1] = d;
-    ALPHA_IO[2] = this.length;
-    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
-    this.alfa = ALPHA_IO[0]!;
+    this.updateAlfa();
     this.tstatin = this.tin;
     this.march(Math.PI);
     this.tout = this.tstatin;

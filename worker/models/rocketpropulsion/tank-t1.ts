@@ -260,7 +260,6 @@ function fuLiquidDensity(t: number): number {
   return 1150.34 + RHO_FU_D * t;
 }
 
-
 /** Nusselt law for the walls (sphere, free convection) and for the liquid–gas interface. */
 const NU_WALL_C = 0.098;
 const NU_WALL_EXP = 0.345;

@@ -118,11 +118,12 @@ export class ScStructure extends defineModel({
   private readonly totalAcc = [0, 0, 0];
   /** RK4 work arrays: stage state (r, v) and the four rates of r and of v. */
   private readonly stageR = [0, 0, 0];
-  private stageTime = 0;
-  private stageMass = 0;
   private readonly stageV = [0, 0, 0];
   private readonly kr: number[][] = [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]];
   private readonly kv: number[][] = [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]];
+  /** Time [s] and mass [kg] of the stage being evaluated. */
+  private stageTime = 0;
+  private stageMass = 0;
   private readonly stageG = [0, 0, 0];
   private readonly thrustDir = [0, 0, 0];
   /** The model links of `corrected` physics, found at the first step among ctx.models. */
@@ -262,8 +263,10 @@ export class ScStructure extends defineModel({
     return out;
   }
 
-  /** Acceleration at a stage: gravity of the linked field (or the subscribed one) plus F/m along the thrust direction. */
-  /** The acceleration at r, v at the time stageTime with the mass stageMass (fields: no double crosses the call). */
+  /**
+   * Acceleration at a stage (r, v at stageTime with stageMass: fields, so no double crosses the
+   * call): gravity of the linked field (or the subscribed one) plus F/m along the thrust direction.
+   */
   private stageAcceleration(r: ArrayLike<number>, v: ArrayLike<number>, out: number[]): void {
     const mass = this.stageMass;
     this.gravityField ??= this.ctx.models.find(isGravityField) ?? null;
