@@ -27,14 +27,16 @@ export interface GrvFile {
   readonly coefficients: readonly GrvCoefficient[];
 }
 
-const INTEGER = /^[+-]?\d+$/;
-const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
+const INTEGER_SYNTAX = '[+-]?\\d+';
+const DECIMAL_SYNTAX = '[+-]?(?:\\d+\\.?\\d*|\\.\\d+)(?:[eE][+-]?\\d+)?';
+const INTEGER = new RegExp(`^${INTEGER_SYNTAX}$`);
+const DECIMAL = new RegExp(`^${DECIMAL_SYNTAX}$`);
 /**
  * A coefficient line whose four space-separated tokens are INTEGER, INTEGER, DECIMAL, DECIMAL:
  * read with one match (a fresh process reads all 2553 lines of JGM3 in V8's interpreter).
  * Every other line takes the token-by-token checks.
  */
-const COEFFICIENT_LINE = /^ *([+-]?\d+) +([+-]?\d+) +([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?) +([+-]?(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?) *$/;
+const COEFFICIENT_LINE = new RegExp(`^ *(${INTEGER_SYNTAX}) +(${INTEGER_SYNTAX}) +(${DECIMAL_SYNTAX}) +(${DECIMAL_SYNTAX}) *$`);
 
 function parseInteger(text: string | undefined, what: string, source: string): number {
   if (text === undefined || !INTEGER.test(text)) throw new Error(`${source}: ${what} "${text ?? ''}" is not an integer`);
