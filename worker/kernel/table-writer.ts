@@ -146,8 +146,7 @@ export class TableWriter {
     // One join into a flat string: appending would make a cons string per delimiter and value.
     const cells = this.cells;
     for (let i = 0; i < cols.length; i++) {
-      const text = this.formatters[i]!(cols[i]!.read());
-      cells[i] = this.padding[i]!.length === 0 ? text : this.padding[i]! + text;
+      cells[i] = this.padding[i]! + this.formatters[i]!(cols[i]!.read());
     }
     this.rows++;
     this.opts.write(cells.join(this.delimiter) + this.newline);
