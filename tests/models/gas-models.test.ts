@@ -337,6 +337,21 @@ describe('HPBottleT1', () => {
 describe('PipeT1', () => {
   const t = loadTrace('engine-on');
 
+  it('reports OSK\'s info line when its wall warms the gas by more than 10 K, in each such iteration', () => {
+    const log = new SimLog('info');
+    const seen: string[] = [];
+    log.addSink((x) => seen.push(`${x.level} ${x.source}: ${x.text}`));
+    const m = create(PipeT1, '05_Pipe', log) as PipeT1;
+    Object.assign(m, { length: 2.5, specificMass: 0.6, innerDiameter: 0.0085, specificHeatCapacity: 500, surfaceRoughness: 1e-6 });
+    m.temperatures.fill(400);
+    m.init();
+    m.inputPort.setOutput('Helium', 2e6, 250, 0.005);
+    m.iterationStep();
+    m.iterationStep();
+    expect(m.tout - m.tin).toBeGreaterThan(10);
+    expect(seen).toEqual(Array(2).fill("info 05_Pipe: Temp. change > 10 deg. in pipe '05_Pipe'"));
+  });
+
   it.each(['02_Pipe', '05_Pipe', '09_Pipe', '16_Pipe'])('%s pressure drop at step 3 is the Java one', (name) => {
     const m = replay(PipeT1, name, t, 'step2', 'step3', true) as PipeT1;
     const javaDrop = traceNumber(t, 'step3', name, 'pin') - traceNumber(t, 'step3', name, 'pout');

@@ -28,11 +28,6 @@ export class SimLog {
     };
   }
 
-  /** Whether a message of this level is written at all: a hot caller need not build one that is not. */
-  enabled(level: LogLevel): boolean {
-    return RANK[level] >= RANK[this.minLevel];
-  }
-
   debug(text: string, source?: string): void {
     this.write('debug', text, source);
   }

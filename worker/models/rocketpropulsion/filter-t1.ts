@@ -35,6 +35,8 @@ export class FilterT1 extends defineModel(
   qHFlow = 0;
   /** Housing mass [kg]. */
   mass = 0;
+  /** OSK's info line when the gas warms by more than 10 K here: made once (in a burn it fires every iteration). */
+  private readonly warmingMessage = `Temp. change > 10 deg. in filter '${this.name}`;
 
   override init(): void {
     this.qHFlow = 0.0;
@@ -77,7 +79,7 @@ export class FilterT1 extends defineModel(
     this.updateAlfa();
     this.housingHeat();
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
-    if (dT > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in filter '${this.name}`, this.name);
+    if (dT > 10.0) this.ctx.log.info(this.warmingMessage, this.name);
     this.pout = this.pin - dp;
     this.tout = this.tin + dT;
     this.writeOutlet(fluid);

@@ -33,6 +33,8 @@ export class PRegT1 extends defineModel(
   qHFlow = 0;
   /** Gas temperature after throttling, before the housing heat. */
   tstatin = 0;
+  /** OSK's info line when the gas warms by more than 10 K here: made once (in a burn it fires every iteration). */
+  private readonly warmingMessage = `Temp. change > 10 deg. in press. regulator '${this.name}'`;
 
   override init(): void {
     this.qHFlow = 0.0;
@@ -91,7 +93,7 @@ export class PRegT1 extends defineModel(
     this.housingHeat(); // at tstatin = tout
     const dT = this.qHFlow / (this.mfin * CP_HELIUM);
     this.tout = this.tout + dT;
-    if (dT > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in press. regulator '${this.name}'`, this.name);
+    if (dT > 10.0) this.ctx.log.info(this.warmingMessage, this.name);
     this.writeOutlet(fluid);
     return STEP_OK;
   }

@@ -89,6 +89,8 @@ export class PipeT1 extends defineModel(
   /** laminarBound of the roughness it was computed for (the roughness can be set between steps). */
   private boundRoughness = NaN;
   private reBound = 0;
+  /** OSK's info line when the gas warms by more than 10 K here: made once (in a burn it fires every iteration). */
+  private readonly warmingMessage = `Temp. change > 10 deg. in pipe '${this.name}'`;
 
   override init(): void {
     this.massPElem = (this.specificMass * this.length) / SEGMENTS;
@@ -150,8 +152,7 @@ export class PipeT1 extends defineModel(
     this.tstatin = this.tin;
     this.march(Math.PI);
     this.tout = this.tstatin;
-    // Checked first: in a burn this holds every iteration, and a message nobody reads is still a new string.
-    if (this.tout - this.tin > 10.0 && this.ctx.log.enabled('info')) this.ctx.log.info(`Temp. change > 10 deg. in pipe '${this.name}'`, this.name);
+    if (this.tout - this.tin > 10.0) this.ctx.log.info(this.warmingMessage, this.name);
     this.writeOutlet(fluid);
     return STEP_OK;
   }
