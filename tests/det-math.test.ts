@@ -164,6 +164,13 @@ describe('det-math is stdlib bit for bit', () => {
     expect(firstMismatch(xs, det.log10, stdlibLog10)).toBeUndefined();
   });
 
+  it('powExponent refuses the exponents pow answers by a shortcut', () => {
+    for (const y of [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, NaN, Infinity, -Infinity, 2 ** 31 + 2 ** 11]) {
+      expect(() => det.powExponent(y), String(y)).toThrow(/special exponent/);
+    }
+    expect(det.powExponent(-2)[0]).toBe(-2);
+  });
+
   it('pow, over the exponents the kernel uses, random ones and the special operands', () => {
     // constant exponents of the call sites (helium, heat transfer, bottle, tank, java-pow), and integers
     const kernelY = [0.75, 2 / 3, 0.15, 0.2498126, 0.618, -0.3286, -7.6351, 0.4489, 0.345, 0.33333, -2, 5, 0.8, 0.4, 0.3];
@@ -198,10 +205,28 @@ describe('det-math is stdlib bit for bit', () => {
       if (!mismatch && !sameBits(a, b)) mismatch = `pow(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(a)}, stdlib ${hex(b)}`;
       if (!mismatch && !sameBits(c, b)) mismatch = `powFromBase(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(c)}, stdlib ${hex(b)}`;
     };
+    // the same constant exponents split once (powExponent), with and without a stored base
+    const kernelExponents = kernelY.map((y) => det.powExponent(y));
+    const checkWith = (x: number, i: number): void => {
+      const b = referencePow(x, kernelY[i]!);
+      det.IO[0] = x;
+      det.powWithStored(kernelExponents[i]!);
+      const a = det.IO[0]!;
+      det.powFromBaseWith(base, kernelExponents[i]!);
+      const c = det.IO[0]!;
+      if (!mismatch && !sameBits(a, b)) mismatch = `powWithStored(${x} = ${hex(x)}, ${kernelY[i]}): ours ${hex(a)}, stdlib ${hex(b)}`;
+      if (!mismatch && !sameBits(c, b)) mismatch = `powFromBaseWith(${x} = ${hex(x)}, ${kernelY[i]}): ours ${hex(c)}, stdlib ${hex(b)}`;
+    };
     for (const x of xs) {
       for (const y of ys) check(x, y);
       check(x, randomY(next));
       check(x, anyBits(next));
+      for (let i = 0; i < kernelY.length; i++) checkWith(x, i);
+    }
+    for (let k = 0; k < 100_000; k++) {
+      const x = anyBits(next);
+      check(x, 0.75); // the base of checkWith
+      checkWith(x, k % kernelY.length);
     }
     for (let k = 0; k < 300_000; k++) check(positiveBits(next), uniform(-1100, 1100)(next)); // over- and underflow
     for (let k = 0; k < 300_000; k++) check(anyBits(next), anyBits(next));

@@ -47,6 +47,27 @@ describe('helium properties (Helium.HELIUM)', () => {
     expect(helium(60e5, 290, out).eta).toBe(-1);
     expect(helium(60e5, 291, out).eta).toBe(helium(60e5, 291).eta);
   });
+
+  it('shares the recent states between callers: each (p, T) gets its own properties, −0 and +0 apart', () => {
+    // A few states asked in a shuffled order with repeats, by fresh objects: more states than the
+    // shared memory holds, so some come from it and some are evaluated again.
+    const states = [...Array(7).keys()].map((i) => [(20 + 37 * i) * 1e5, 120 + 23 * i] as const);
+    const first = new Map<number, number[]>();
+    let k = 1;
+    for (let n = 0; n < 200; n++) {
+      k = (k * 48271) % 2147483647;
+      const i = k % states.length;
+      const [p, t] = states[i]!;
+      const he = helium(p, t);
+      const props = [he.eta, he.nue, he.z, he.rho, he.lambda];
+      if (!first.has(i)) first.set(i, props);
+      expect(props).toEqual(first.get(i));
+    }
+    expect(new Set([...first.values()].map((v) => v[0])).size).toBe(states.length);
+    expect(Object.is(helium(0, 300).rho, 0)).toBe(true);
+    expect(Object.is(helium(-0, 300).rho, -0)).toBe(true);
+    expect(Object.is(helium(0, 300).rho, 0)).toBe(true);
+  });
 });
 
 describe('Joule-Kelvin coefficient (HeliumJKC)', () => {

@@ -517,17 +517,51 @@ function log2Base(base: Float64Array): void {
 }
 
 /**
- * IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial):
- * y·log2(x) as hp + lp, then 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
+ * An exponent y of pow as [y, y1, y − y1], y1 being y with its low word cleared (fdlibm's split
+ * for y·log2(x) in extra precision). For a constant exponent it is made once (powWithStored,
+ * powFromBaseWith): neither the split (a word write, which stalls store forwarding) nor the tests
+ * of y for pow's special values are then repeated at each call.
  */
-function exp2Base(base: Float64Array): void {
-  const y = IO[1]!;
-  const t1 = base[1]!;
+export type PowExponent = Float64Array;
+
+/** One constant exponent; y must be none of powSpecial's values (0, 1, 2, 3, 4, ±0.5, −1, NaN, ±∞, |y| ≥ 2^31). */
+export function powExponent(y: number): PowExponent {
+  const e = new Float64Array(3);
+  splitExponent(y, e);
+  IO[1] = y;
+  // a base that takes the general case for every exponent but the special ones
+  POW_BASE[0] = 3;
+  if (powSpecial(POW_BASE)) throw new Error(`det-math: ${y} is a special exponent of pow`);
+  return e;
+}
+
+function splitExponent(y: number, e: PowExponent): void {
+  e[0] = y;
   F64[0] = y;
   U32[0] = 0;
   const y1 = F64[0]!;
-  const lp = (y - y1) * t1 + y * base[2]!;
-  let hp = y1 * t1;
+  e[1] = y1;
+  e[2] = y - y1;
+}
+
+/** The exponent of exp2Base, split each call. */
+const VARIABLE_EXPONENT = new Float64Array(3);
+
+/** IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial). */
+function exp2Base(base: Float64Array): void {
+  splitExponent(IO[1]!, VARIABLE_EXPONENT);
+  exp2Split(base, VARIABLE_EXPONENT);
+}
+
+/**
+ * IO[0] = base[0]^y for a split exponent, x and y in the general case: y·log2(x) as hp + lp, then
+ * 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
+ */
+function exp2Split(base: Float64Array, e: PowExponent): void {
+  const y = e[0]!;
+  const t1 = base[1]!;
+  const lp = e[2]! * t1 + y * base[2]!;
+  let hp = e[1]! * t1;
   const z0 = lp + hp;
   F64[0] = z0;
   const jz = U32[1]! | 0;
@@ -612,6 +646,12 @@ export function powStored(): void {
   exp2Base(POW_BASE);
 }
 
+/** IO[0] = IO[0]^y for a constant exponent made by powExponent, as pow. */
+export function powWithStored(e: PowExponent): void {
+  POW_BASE[0] = IO[0]!;
+  powFromBaseWith(POW_BASE, e, true);
+}
+
 /**
  * A base for several pows: `base[0] = x; setPowBase(base);` once, then `IO[1] = y;
  * powFromBase(base);` leaves pow(x, y) in IO[0], the same bits, for any y: fdlibm's log2(x) is
@@ -629,4 +669,18 @@ export function setPowBase(base: Float64Array): void {
 /** IO[0] = base[0]^IO[1], as pow, with setPowBase's log2 of the base. */
 export function powFromBase(base: Float64Array): void {
   if (!powSpecial(base)) exp2Base(base);
+}
+
+/**
+ * IO[0] = base[0]^y for an exponent made by powExponent, as pow: with setPowBase's log2 of the
+ * base, or (`log2Needed`) computing it. Such a y is in pow's general case for every general base.
+ */
+export function powFromBaseWith(base: Float64Array, e: PowExponent, log2Needed = false): void {
+  if (isGeneralBase(base)) {
+    if (log2Needed) log2Base(base);
+    exp2Split(base, e);
+  } else {
+    IO[1] = e[0]!;
+    powSpecial(base);
+  }
 }

@@ -34,6 +34,9 @@ const NU_LAMINAR = 3.66;
 export const NUSSELT_EXPONENT = Math.trunc(2 / 3);
 /** The exponent of Gnielinski's correlation (VDI Heat Atlas G1). */
 export const GNIELINSKI_EXPONENT = 2 / 3;
+/** The exponents of the pows below, split once (det.powExponent). */
+const Y_TWO_THIRDS = det.powExponent(GNIELINSKI_EXPONENT);
+const Y_MINUS_TWO = det.powExponent(-2);
 
 /**
  * Heat transfer coefficient α [W/(m²·K)] for flow at Reynolds number `re` through a duct of
@@ -69,8 +72,7 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
       // turbulent correlation only roughly (there is no sharp transition in reality either).
       const gz = (Math.max(ALPHA_IO[0]!, 0) * pr * d) / l;
       det.IO[0] = gz;
-      det.IO[1] = 2 / 3;
-      det.powStored();
+      det.powWithStored(Y_TWO_THIRDS);
       const nu = NU_LAMINAR + (0.0668 * gz) / (1 + 0.04 * det.IO[0]!);
       ALPHA_IO[0] = (nu * he.lambda) / d;
       return;
@@ -78,24 +80,26 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
     ALPHA_IO[0] = RE_NO_HEAT_TRANSFER;
   }
   const r = ALPHA_IO[0]!;
-  const exponent = quirks.nusseltIntegerExponent ? NUSSELT_EXPONENT : GNIELINSKI_EXPONENT;
   // det-math's bodies through its IO: V8 does not always inline the det.pow/det.log10 wrappers
   // here, and a call it does not inline boxes its doubles.
   const io = det.IO;
   io[0] = r;
   det.log10Stored();
   io[0] = 1.82 * io[0]! - 1.64;
-  io[1] = -2;
-  det.powStored();
+  det.powWithStored(Y_MINUS_TWO);
   const xi = io[0]!;
-  io[0] = pr;
-  io[1] = exponent;
-  det.powStored();
-  const prPow = io[0]!;
-  io[0] = d / l;
-  io[1] = exponent;
-  det.powStored();
-  const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + io[0]!);
+  // pow(v, NUSSELT_EXPONENT) is 1 for every v
+  let prPow = 1;
+  let lengthPow = 1;
+  if (!quirks.nusseltIntegerExponent) {
+    io[0] = pr;
+    det.powWithStored(Y_TWO_THIRDS);
+    prPow = io[0]!;
+    io[0] = d / l;
+    det.powWithStored(Y_TWO_THIRDS);
+    lengthPow = io[0]!;
+  }
+  const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + lengthPow);
   ALPHA_IO[0] = (nu * he.lambda) / d;
 }
 

@@ -53,6 +53,13 @@ const LAMBDA_EXCESS_DIVISOR = GAMMA * det.pow(0.301, 5);
 /** The bases of helium()'s pows: tred's log2 is shared by four exponents, pred's by three. */
 const TRED = det.newPowBase();
 const PRED = det.newPowBase();
+/** Its constant exponents, split once. */
+const Y_ETA0 = det.powExponent(0.618);
+const Y_FQ0 = det.powExponent(0.2498126);
+const Y_A = det.powExponent(-0.3286);
+const Y_D = det.powExponent(-7.6351);
+const Y_F = det.powExponent(0.4489);
+const Y_E = det.powExponent(1.3088);
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
@@ -84,11 +91,44 @@ export function helium(pPa: number, tK: number, out?: HeliumState): HeliumProps 
  * set pPa and tK and call this rather than helium().
  */
 export function updateHelium(r: HeliumState): void {
-  if (r.atPa === r.pPa && r.atK === r.tK) return;
-  r.atPa = r.pPa;
-  r.atK = r.tK;
+  const pPa = r.pPa;
+  const tK = r.tK;
+  // Object.is: −0 and +0 give different properties (the sign of ρ, of c below)
+  if (Object.is(r.atPa, pPa) && Object.is(r.atK, tK)) return;
+  r.atPa = pPa;
+  r.atK = tK;
+  const recent = RECENT;
+  for (let i = 0; i < recent.length; i += RECENT_WIDTH) {
+    if (Object.is(recent[i], pPa) && Object.is(recent[i + 1], tK)) {
+      r.eta = recent[i + 2]!;
+      r.nue = recent[i + 3]!;
+      r.z = recent[i + 4]!;
+      r.rho = recent[i + 5]!;
+      r.lambda = recent[i + 6]!;
+      return;
+    }
+  }
   heliumAtState(r);
+  const i = recentNext;
+  recentNext = (i + RECENT_WIDTH) % recent.length;
+  recent[i] = pPa;
+  recent[i + 1] = tK;
+  recent[i + 2] = r.eta;
+  recent[i + 3] = r.nue;
+  recent[i + 4] = r.z;
+  recent[i + 5] = r.rho;
+  recent[i + 6] = r.lambda;
 }
+
+/**
+ * The last RECENT_STATES evaluations, shared by every model: p, T, eta, nue, z, rho, lambda each.
+ * Parallel lines see the same state (the stage's two bottles and their pipes: 4–5 of 27
+ * evaluations a burn step), and the properties are a function of p and T alone.
+ */
+const RECENT_STATES = 4;
+const RECENT_WIDTH = 7;
+const RECENT = new Float64Array(RECENT_STATES * RECENT_WIDTH).fill(NaN);
+let recentNext = 0;
 
 /** The properties at r.pPa, r.tK into r. */
 function heliumAtState(r: HeliumState): void {
@@ -105,8 +145,7 @@ function heliumAtState(r: HeliumState): void {
   const tred = tK / 5.19;
   TRED[0] = tred;
   det.setPowBase(TRED);
-  io[1] = 0.618;
-  det.powFromBase(TRED);
+  det.powFromBaseWith(TRED, Y_ETA0);
   const tred0618 = io[0]!;
   io[0] = -0.449 * tred;
   det.expStored();
@@ -114,34 +153,28 @@ function heliumAtState(r: HeliumState): void {
   xi0 = xi0 + 0.018;
   // pow(v, 2), (v, −1), (v, 4) below are fdlibm's exact shortcuts v·v, 1/v, (v·v)·(v·v) (det-math.ts)
   io[0] = (tred - 12) * (tred - 12);
-  io[1] = 0.2498126;
-  det.powStored();
+  det.powWithStored(Y_FQ0);
   const fq0 = FQ0_BASE * (1 + 0.00385 * io[0]! * signOf(tred - 12));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
-  io[1] = -0.3286;
-  det.powFromBase(TRED);
+  det.powFromBaseWith(TRED, Y_A);
   io[0] = 5.1726 * io[0]!;
   det.expStored();
   const a = (0.001245 * io[0]!) / tred;
   const b = a * (1.6553 * tred - 1.2723);
   const c = 0.4489 / tred;
-  io[1] = -7.6351;
-  det.powFromBase(TRED);
+  det.powFromBaseWith(TRED, Y_D);
   io[0] = 2.231 * io[0]!;
   det.expStored();
   const d = (1.7368 * io[0]!) / tred;
-  const e = 1.3088;
-  io[1] = 0.4489;
-  det.powFromBase(TRED);
+  det.powFromBaseWith(TRED, Y_F);
   io[0] = -0.1853 * io[0]!;
   det.expStored();
   const f = 0.9425 * io[0]!;
   PRED[0] = pred;
   det.setPowBase(PRED);
-  io[1] = e;
-  det.powFromBase(PRED);
+  det.powFromBaseWith(PRED, Y_E);
   const predE = io[0]!;
   io[1] = f;
   det.powFromBase(PRED);

@@ -183,8 +183,7 @@ function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): vo
     gr = Math.abs(gr);
     // pow's body through det-math's IO: inside the integrator V8 does not inline det.pow here, and the call boxes its doubles
     det.IO[0] = gr * (k === 4 || !inLiquid ? t.prGas : t.prLiq);
-    det.IO[1] = k === 4 ? NU_LG_EXP : NU_WALL_EXP;
-    det.powStored();
+    det.powWithStored(k === 4 ? NU_LG_EXP : NU_WALL_EXP);
     const nu = (k === 4 ? NU_LG_C : NU_WALL_C) * det.IO[0]!;
     const alpha = (nu * (inLiquid ? t.lamLiq : t.lamGas)) / len;
     const q = SURFACE_AREA[k]! * alpha * (tw - tf);
@@ -262,9 +261,9 @@ function fuLiquidDensity(t: number): number {
 
 /** Nusselt law for the walls (sphere, free convection) and for the liquid–gas interface. */
 const NU_WALL_C = 0.098;
-const NU_WALL_EXP = 0.345;
+const NU_WALL_EXP = det.powExponent(0.345);
 const NU_LG_C = 0.14;
-const NU_LG_EXP = 0.333;
+const NU_LG_EXP = det.powExponent(0.333);
 
 /**
  * OSK 3.7 behaviour, kept in both profiles: the pressurant demand is |Δm|/dt, so helium lost from the gas phase also
