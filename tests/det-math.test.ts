@@ -164,11 +164,12 @@ describe('det-math is stdlib bit for bit', () => {
     expect(firstMismatch(xs, det.log10, stdlibLog10)).toBeUndefined();
   });
 
-  it('powExponent refuses the exponents pow answers by a shortcut', () => {
+  it('powExponents refuses the exponents pow answers by a shortcut', () => {
     for (const y of [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, NaN, Infinity, -Infinity, 2 ** 31 + 2 ** 11]) {
-      expect(() => det.powExponent(y), String(y)).toThrow(/special exponent/);
+      expect(() => det.powExponents(0.7, y), String(y)).toThrow(/special exponent/);
     }
-    expect(det.powExponent(-2)[0]).toBe(-2);
+    expect([...det.powExponents(-2, 0.75)].filter((_, i) => i % 3 === 0)).toEqual([-2, 0.75]);
+    expect(() => det.powExponents()).toThrow(/1 to 8 exponents/);
   });
 
   it('pow, over the exponents the kernel uses, random ones and the special operands', () => {
@@ -205,17 +206,23 @@ describe('det-math is stdlib bit for bit', () => {
       if (!mismatch && !sameBits(a, b)) mismatch = `pow(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(a)}, stdlib ${hex(b)}`;
       if (!mismatch && !sameBits(c, b)) mismatch = `powFromBase(${x} = ${hex(x)}, ${y} = ${hex(y)}): ours ${hex(c)}, stdlib ${hex(b)}`;
     };
-    // the same constant exponents split once (powExponent), with and without a stored base
-    const kernelExponents = kernelY.map((y) => det.powExponent(y));
+    // the same constant exponents split once (powExponents), one by one and eight together, with and without a stored base
+    const kernelExponents = kernelY.map((y) => det.powExponents(y));
+    const allExponents = det.powExponents(...kernelY.slice(0, 8));
+    const all = new Float64Array(8);
     const checkWith = (x: number, i: number): void => {
       const b = referencePow(x, kernelY[i]!);
       det.IO[0] = x;
       det.powWithStored(kernelExponents[i]!);
       const a = det.IO[0]!;
-      det.powFromBaseWith(base, kernelExponents[i]!);
+      det.powsFromBase(base, kernelExponents[i]!, det.IO);
       const c = det.IO[0]!;
+      if (i < 8) {
+        det.powsFromBase(base, allExponents, all);
+        if (!mismatch && !sameBits(all[i]!, b)) mismatch = `powsFromBase(${x} = ${hex(x)}, ${kernelY[i]} of 8): ours ${hex(all[i]!)}, stdlib ${hex(b)}`;
+      }
       if (!mismatch && !sameBits(a, b)) mismatch = `powWithStored(${x} = ${hex(x)}, ${kernelY[i]}): ours ${hex(a)}, stdlib ${hex(b)}`;
-      if (!mismatch && !sameBits(c, b)) mismatch = `powFromBaseWith(${x} = ${hex(x)}, ${kernelY[i]}): ours ${hex(c)}, stdlib ${hex(b)}`;
+      if (!mismatch && !sameBits(c, b)) mismatch = `powsFromBase(${x} = ${hex(x)}, ${kernelY[i]}): ours ${hex(c)}, stdlib ${hex(b)}`;
     };
     for (const x of xs) {
       for (const y of ys) check(x, y);

@@ -517,31 +517,40 @@ function log2Base(base: Float64Array): void {
 }
 
 /**
- * An exponent y of pow as [y, y1, y − y1], y1 being y with its low word cleared (fdlibm's split
- * for y·log2(x) in extra precision). For a constant exponent it is made once (powWithStored,
- * powFromBaseWith): neither the split (a word write, which stalls store forwarding) nor the tests
- * of y for pow's special values are then repeated at each call.
+ * Exponents of pow, each as [y, y1, y − y1], y1 being y with its low word cleared (fdlibm's split
+ * for y·log2(x) in extra precision). For constant exponents they are made once (powWithStored,
+ * powsFromBase): neither the split (a word write, which stalls store forwarding) nor the tests of
+ * y for pow's special values are then repeated at each call.
  */
-export type PowExponent = Float64Array;
+export type PowExponents = Float64Array;
 
-/** One constant exponent; y must be none of powSpecial's values (0, 1, 2, 3, 4, ±0.5, −1, NaN, ±∞, |y| ≥ 2^31). */
-export function powExponent(y: number): PowExponent {
-  const e = new Float64Array(3);
-  splitExponent(y, e);
-  IO[1] = y;
-  // a base that takes the general case for every exponent but the special ones
-  POW_BASE[0] = 3;
-  if (powSpecial(POW_BASE)) throw new Error(`det-math: ${y} is a special exponent of pow`);
+/** Up to this many exponents of one base are evaluated together (powsFromBase). */
+const MAX_EXPONENTS = 8;
+
+/**
+ * Constant exponents; none may be one of powSpecial's values (0, 1, 2, 3, 4, ±0.5, −1, NaN, ±∞,
+ * |y| ≥ 2^31).
+ */
+export function powExponents(...ys: number[]): PowExponents {
+  if (ys.length < 1 || ys.length > MAX_EXPONENTS) throw new Error(`det-math: 1 to ${MAX_EXPONENTS} exponents, not ${ys.length}`);
+  const e = new Float64Array(3 * ys.length);
+  ys.forEach((y, k) => {
+    splitExponent(y, e, k);
+    IO[1] = y;
+    // a base that takes the general case for every exponent but the special ones
+    POW_BASE[0] = 3;
+    if (powSpecial(POW_BASE)) throw new Error(`det-math: ${y} is a special exponent of pow`);
+  });
   return e;
 }
 
-function splitExponent(y: number, e: PowExponent): void {
-  e[0] = y;
+function splitExponent(y: number, e: PowExponents, k: number): void {
+  e[3 * k] = y;
   F64[0] = y;
   U32[0] = 0;
   const y1 = F64[0]!;
-  e[1] = y1;
-  e[2] = y - y1;
+  e[3 * k + 1] = y1;
+  e[3 * k + 2] = y - y1;
 }
 
 /** The exponent of exp2Base, split each call. */
@@ -549,58 +558,76 @@ const VARIABLE_EXPONENT = new Float64Array(3);
 
 /** IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial). */
 function exp2Base(base: Float64Array): void {
-  splitExponent(IO[1]!, VARIABLE_EXPONENT);
-  exp2Split(base, VARIABLE_EXPONENT);
+  splitExponent(IO[1]!, VARIABLE_EXPONENT, 0);
+  exp2Exponents(base, VARIABLE_EXPONENT, IO);
 }
 
-/**
- * IO[0] = base[0]^y for a split exponent, x and y in the general case: y·log2(x) as hp + lp, then
- * 2^(hp+lp). Past the range (|y·log2 x| ≥ 1022) it is stdlib's.
- */
-function exp2Split(base: Float64Array, e: PowExponent): void {
-  const y = e[0]!;
-  const t1 = base[1]!;
-  const lp = e[2]! * t1 + y * base[2]!;
-  let hp = e[1]! * t1;
-  const z0 = lp + hp;
-  F64[0] = z0;
-  const jz = U32[1]! | 0;
-  const iz = jz & 0x7fffffff;
-  if (iz >= 0x408ff000) {
-    IO[0] = fdlibmPow(base[0]!, y); // near or past overflow and underflow
-    return;
-  }
+/** exp2Exponents' state between its two passes, per exponent. */
+const STAGE_LP = new Float64Array(MAX_EXPONENTS);
+const STAGE_HP = new Float64Array(MAX_EXPONENTS);
+const STAGE_M = new Int32Array(MAX_EXPONENTS);
+/** STAGE_M's mark of an exponent past the range (m itself is within ±1100). */
+const OUT_OF_RANGE = 1 << 30;
 
-  // 2^(hp+lp) = 2^m · 2^(frac)
-  let m = 0;
-  if (iz > 0x3fe00000) {
-    // |z| > 0.5: split off the nearest integer m (fdlibm builds it as a double from words)
-    const nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
-    const kk = ((nn & 0x7fffffff) >> 20) - 1023;
-    m = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
-    if (jz < 0) m = -m;
-    hp -= m;
+/**
+ * out[k] = base[0]^y_k from log2Base's t1 + t2, for a general base and exponents in the general
+ * case: y·log2(x) as hp + lp, then 2^(hp+lp) = 2^m · 2^(frac). Past the range (|y·log2 x| ≥
+ * 1022) it is stdlib's. Each pass runs over all exponents, so that the processor overlaps their
+ * independent chains (one exponent after another, each pow's latency would add up).
+ */
+function exp2Exponents(base: Float64Array, e: PowExponents, out: Float64Array): void {
+  const n = e.length / 3;
+  const t1 = base[1]!;
+  const t2 = base[2]!;
+  for (let k = 0; k < n; k++) {
+    const lp = e[3 * k + 2]! * t1 + e[3 * k]! * t2;
+    let hp = e[3 * k + 1]! * t1;
+    F64[0] = lp + hp;
+    const jz = U32[1]! | 0;
+    const iz = jz & 0x7fffffff;
+    let m = 0;
+    if (iz >= 0x408ff000) m = OUT_OF_RANGE; // near or past overflow and underflow
+    else if (iz > 0x3fe00000) {
+      // |z| > 0.5: split off the nearest integer m (fdlibm builds it as a double from words)
+      const nn = jz + (0x00100000 >> (((iz >> 20) - 1023) + 1));
+      const kk = ((nn & 0x7fffffff) >> 20) - 1023;
+      m = ((nn & 0xfffff) | 0x00100000) >> (20 - kk);
+      if (jz < 0) m = -m;
+      hp -= m;
+    }
+    STAGE_LP[k] = lp;
+    STAGE_HP[k] = hp;
+    STAGE_M[k] = m;
   }
-  F64[0] = lp + hp;
-  U32[0] = 0;
-  const t = F64[0]!;
-  const uu = t * POW_LN2_HI;
-  const vv = (lp - (t - hp)) * POW_LN2 + t * POW_LN2_LO;
-  let z = uu + vv;
-  const w = vv - (z - uu);
-  const tt = z * z;
-  const tz =
-    z -
-    tt *
-      (0.16666666666666602 +
-        tt *
-          (-0.0027777777777015593 +
-            tt * (0.00006613756321437934 + tt * (-0.0000016533902205465252 + tt * 4.1381367970572385e-8))));
-  const rr = (z * tz) / (tz - 2) - (w + z * w);
-  z = 1 - (rr - z);
-  // z·2^m: fdlibm adds m to z's exponent, or for a subnormal result rounds once in ldexp, as a
-  // multiplication by 2^m does (|m| ≤ 1022: 2^m is normal)
-  IO[0] = z * POW2[1024 + m]!;
+  for (let k = 0; k < n; k++) {
+    const m = STAGE_M[k]!;
+    if (m === OUT_OF_RANGE) {
+      out[k] = fdlibmPow(base[0]!, e[3 * k]!);
+      continue;
+    }
+    const lp = STAGE_LP[k]!;
+    const hp = STAGE_HP[k]!;
+    F64[0] = lp + hp;
+    U32[0] = 0;
+    const t = F64[0]!;
+    const uu = t * POW_LN2_HI;
+    const vv = (lp - (t - hp)) * POW_LN2 + t * POW_LN2_LO;
+    let z = uu + vv;
+    const w = vv - (z - uu);
+    const tt = z * z;
+    const tz =
+      z -
+      tt *
+        (0.16666666666666602 +
+          tt *
+            (-0.0027777777777015593 +
+              tt * (0.00006613756321437934 + tt * (-0.0000016533902205465252 + tt * 4.1381367970572385e-8))));
+    const rr = (z * tz) / (tz - 2) - (w + z * w);
+    z = 1 - (rr - z);
+    // z·2^m: fdlibm adds m to z's exponent, or for a subnormal result rounds once in ldexp, as a
+    // multiplication by 2^m does (|m| ≤ 1022: 2^m is normal)
+    out[k] = z * POW2[1024 + m]!;
+  }
 }
 
 /**
@@ -646,10 +673,16 @@ export function powStored(): void {
   exp2Base(POW_BASE);
 }
 
-/** IO[0] = IO[0]^y for a constant exponent made by powExponent, as pow. */
-export function powWithStored(e: PowExponent): void {
+/** IO[0] = IO[0]^y for powExponents(y) (one exponent), as pow. */
+export function powWithStored(e: PowExponents): void {
   POW_BASE[0] = IO[0]!;
-  powFromBaseWith(POW_BASE, e, true);
+  if (isGeneralBase(POW_BASE)) {
+    log2Base(POW_BASE);
+    exp2Exponents(POW_BASE, e, IO);
+  } else {
+    IO[1] = e[0]!;
+    powSpecial(POW_BASE);
+  }
 }
 
 /**
@@ -671,16 +704,15 @@ export function powFromBase(base: Float64Array): void {
   if (!powSpecial(base)) exp2Base(base);
 }
 
-/**
- * IO[0] = base[0]^y for an exponent made by powExponent, as pow: with setPowBase's log2 of the
- * base, or (`log2Needed`) computing it. Such a y is in pow's general case for every general base.
- */
-export function powFromBaseWith(base: Float64Array, e: PowExponent, log2Needed = false): void {
+/** out[k] = base[0]^y_k for the exponents of powExponents, as pow, with setPowBase's log2 of the base. */
+export function powsFromBase(base: Float64Array, e: PowExponents, out: Float64Array): void {
   if (isGeneralBase(base)) {
-    if (log2Needed) log2Base(base);
-    exp2Split(base, e);
-  } else {
-    IO[1] = e[0]!;
+    exp2Exponents(base, e, out);
+    return;
+  }
+  for (let k = 0; k < e.length / 3; k++) {
+    IO[1] = e[3 * k]!;
     powSpecial(base);
+    out[k] = IO[0]!;
   }
 }

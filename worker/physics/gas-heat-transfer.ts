@@ -34,9 +34,9 @@ const NU_LAMINAR = 3.66;
 export const NUSSELT_EXPONENT = Math.trunc(2 / 3);
 /** The exponent of Gnielinski's correlation (VDI Heat Atlas G1). */
 export const GNIELINSKI_EXPONENT = 2 / 3;
-/** The exponents of the pows below, split once (det.powExponent). */
-const Y_TWO_THIRDS = det.powExponent(GNIELINSKI_EXPONENT);
-const Y_MINUS_TWO = det.powExponent(-2);
+/** The exponents of the pows below, split once (det.powExponents). */
+const Y_TWO_THIRDS = det.powExponents(GNIELINSKI_EXPONENT);
+const Y_MINUS_TWO = det.powExponents(-2);
 
 /**
  * Heat transfer coefficient α [W/(m²·K)] for flow at Reynolds number `re` through a duct of

@@ -53,13 +53,11 @@ const LAMBDA_EXCESS_DIVISOR = GAMMA * det.pow(0.301, 5);
 /** The bases of helium()'s pows: tred's log2 is shared by four exponents, pred's by three. */
 const TRED = det.newPowBase();
 const PRED = det.newPowBase();
-/** Its constant exponents, split once. */
-const Y_ETA0 = det.powExponent(0.618);
-const Y_FQ0 = det.powExponent(0.2498126);
-const Y_A = det.powExponent(-0.3286);
-const Y_D = det.powExponent(-7.6351);
-const Y_F = det.powExponent(0.4489);
-const Y_E = det.powExponent(1.3088);
+/** Their constant exponents, split once; tred's four are evaluated together. */
+const TRED_EXPONENTS = det.powExponents(0.618, -0.3286, -7.6351, 0.4489);
+const TRED_POWS = new Float64Array(4);
+const Y_FQ0 = det.powExponents(0.2498126);
+const Y_E = det.powExponents(1.3088);
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
@@ -145,8 +143,8 @@ function heliumAtState(r: HeliumState): void {
   const tred = tK / 5.19;
   TRED[0] = tred;
   det.setPowBase(TRED);
-  det.powFromBaseWith(TRED, Y_ETA0);
-  const tred0618 = io[0]!;
+  det.powsFromBase(TRED, TRED_EXPONENTS, TRED_POWS);
+  const tred0618 = TRED_POWS[0]!;
   io[0] = -0.449 * tred;
   det.expStored();
   let xi0 = 0.807 * tred0618 - 0.357 * io[0]!;
@@ -158,23 +156,20 @@ function heliumAtState(r: HeliumState): void {
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
-  det.powFromBaseWith(TRED, Y_A);
-  io[0] = 5.1726 * io[0]!;
+  io[0] = 5.1726 * TRED_POWS[1]!;
   det.expStored();
   const a = (0.001245 * io[0]!) / tred;
   const b = a * (1.6553 * tred - 1.2723);
   const c = 0.4489 / tred;
-  det.powFromBaseWith(TRED, Y_D);
-  io[0] = 2.231 * io[0]!;
+  io[0] = 2.231 * TRED_POWS[2]!;
   det.expStored();
   const d = (1.7368 * io[0]!) / tred;
-  det.powFromBaseWith(TRED, Y_F);
-  io[0] = -0.1853 * io[0]!;
+  io[0] = -0.1853 * TRED_POWS[3]!;
   det.expStored();
   const f = 0.9425 * io[0]!;
   PRED[0] = pred;
   det.setPowBase(PRED);
-  det.powFromBaseWith(PRED, Y_E);
+  det.powsFromBase(PRED, Y_E, io);
   const predE = io[0]!;
   io[1] = f;
   det.powFromBase(PRED);

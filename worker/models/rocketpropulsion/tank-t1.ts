@@ -261,9 +261,9 @@ function fuLiquidDensity(t: number): number {
 
 /** Nusselt law for the walls (sphere, free convection) and for the liquid–gas interface. */
 const NU_WALL_C = 0.098;
-const NU_WALL_EXP = det.powExponent(0.345);
+const NU_WALL_EXP = det.powExponents(0.345);
 const NU_LG_C = 0.14;
-const NU_LG_EXP = det.powExponent(0.333);
+const NU_LG_EXP = det.powExponents(0.333);
 
 /**
  * OSK 3.7 behaviour, kept in both profiles: the pressurant demand is |Δm|/dt, so helium lost from the gas phase also
