@@ -218,6 +218,19 @@ describe('TankT1 without outflow (engine-off trace)', () => {
     expect(iter).toBe(0);
   });
 
+  it('works out the wetted areas again after a coefficient is set between steps', () => {
+    // At rest England's six stages share one liquid, whose terms are worked out once a step.
+    const tank = newTank();
+    loadState('engine-off-2012', 'step2', tank);
+    tank.timeStep(START + 2 * DT, DT);
+    const before = tank.MAWGO;
+    // level^0 = 1: the liquid-wetted outer wall grows by 0.1 m² above and below HGOX alike
+    tank.oxCOutWSfc[0] += 0.1;
+    tank.oxCOutWSfc2[0] += 0.1;
+    tank.timeStep(START + 3 * DT, DT);
+    expect((before - tank.MAWGO) / (0.1 * tank.FMAWO)).toBeCloseTo(1, 9);
+  });
+
   it('asks for another pass when helium arrives that it did not ask for (x/0 = ∞)', () => {
     const tank = newTank();
     loadState('engine-off-2012', 'step2', tank);

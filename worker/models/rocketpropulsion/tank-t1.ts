@@ -109,6 +109,32 @@ class CompartmentTerms {
   wallCp = 0;
   mOuterGas = 0;
   mSepGas = 0;
+  /**
+   * Whether this derivative call works out the liquid's terms (rhoLiq … freeSurface, cpLiq,
+   * nueLiq, prLiq, lamLiq: functions of its temperature and mass alone), or they hold from the
+   * call before. Without outflow and heat (engine off) England's six stages share one liquid.
+   */
+  liquidNew = true;
+  /** The liquid temperature and mass the liquid's terms were worked out for (NaN: none). */
+  private liquidAtT = NaN;
+  private liquidAtMass = NaN;
+  /** charLen³ and the charLen it is of. */
+  charLen3 = 0;
+  charLen3Of = NaN;
+
+  /** Sets liquidNew for the state y (its liquid temperature and mass). */
+  checkLiquid(y: ArrayLike<number>, s: StateSlots): void {
+    const liqT = y[s.liqT]!;
+    const liqMass = y[s.liqMass]!;
+    this.liquidNew = !(Object.is(liqT, this.liquidAtT) && Object.is(liqMass, this.liquidAtMass));
+    this.liquidAtT = liqT;
+    this.liquidAtMass = liqMass;
+  }
+
+  /** Once a step: the tank's coefficients may be set between steps. */
+  forgetLiquid(): void {
+    this.liquidAtT = NaN;
+  }
 }
 
 /*
@@ -154,9 +180,13 @@ function heatFlows(t: CompartmentTerms, y: ArrayLike<number>, s: StateSlots): vo
   const tGas = y[s.gasT]!;
   const tLiq = y[s.liqT]!;
   const len = t.charLen;
-  JAVA_POW_IO[0] = len;
-  javaPowIntStored(3);
-  const len3 = JAVA_POW_IO[0]!;
+  if (!Object.is(len, t.charLen3Of)) {
+    JAVA_POW_IO[0] = len;
+    javaPowIntStored(3);
+    t.charLen3 = JAVA_POW_IO[0]!;
+    t.charLen3Of = len;
+  }
+  const len3 = t.charLen3;
   const nueGas2 = t.nueGas * t.nueGas;
   const nueLiq2 = t.nueLiq * t.nueLiq;
   SURFACE_AREA[0] = t.outerGasArea;
@@ -479,6 +509,8 @@ export class TankT1 extends defineModel({
     if (!this.blowdownOx) y[OX.p] = this.inputPortOxidizerPressureGas.pressure;
     this.THEINB = this.inputPortFuelPressureGas.temperature;
     this.THEINO = this.inputPortOxidizerPressureGas.temperature;
+    this.oxTerms.forgetLiquid();
+    this.fuTerms.forgetLiquid();
 
     // OSK 3.7 behaviour, kept in both profiles: only code 1 counts as an error; 2–4 (nothing integrated) and 5 (partial
     // integration after a rejected step) pass silently.
@@ -615,28 +647,34 @@ export class TankT1 extends defineModel({
 
   /** Liquid density and volume, and the wetted areas at the level they give. */
   private oxidizerGeometry(t: CompartmentTerms, y: ArrayLike<number>): void {
-    t.rhoLiq = oxLiquidDensity(y[OX.liqT]!);
-    t.vLiq = y[OX.liqMass]! / t.rhoLiq;
-    // The level Σ c[i]·V^i (OSK's order), then its powers: through java-pow's IO, no double crosses a call.
-    JAVA_POW_IO[0] = t.vLiq;
-    javaPowSeriesStored(this.oxLevel);
-    const level = JAVA_POW_IO[0]!;
-    javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
-    if (level > this.HGOX) wettedAreas(t, this.oxCOutWSfc, this.oxCSepWSfc, this.oxSfc);
-    else wettedAreas(t, this.oxCOutWSfc2, this.oxCSepWSfc2, this.oxSfc2);
+    t.checkLiquid(y, OX);
+    if (t.liquidNew) {
+      t.rhoLiq = oxLiquidDensity(y[OX.liqT]!);
+      t.vLiq = y[OX.liqMass]! / t.rhoLiq;
+      // The level Σ c[i]·V^i (OSK's order), then its powers: through java-pow's IO, no double crosses a call.
+      JAVA_POW_IO[0] = t.vLiq;
+      javaPowSeriesStored(this.oxLevel);
+      const level = JAVA_POW_IO[0]!;
+      javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
+      if (level > this.HGOX) wettedAreas(t, this.oxCOutWSfc, this.oxCSepWSfc, this.oxSfc);
+      else wettedAreas(t, this.oxCOutWSfc2, this.oxCSepWSfc2, this.oxSfc2);
+    }
     t.outerGasArea = this.FAWO - t.outerLiqArea;
     t.sepGasArea = this.FTWO - t.sepLiqArea;
   }
 
   private fuelGeometry(t: CompartmentTerms, y: ArrayLike<number>): void {
-    t.rhoLiq = fuLiquidDensity(y[FU.liqT]!);
-    t.vLiq = y[FU.liqMass]! / t.rhoLiq;
-    JAVA_POW_IO[0] = t.vLiq;
-    javaPowSeriesStored(this.fuLevel);
-    const level = JAVA_POW_IO[0]!;
-    javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
-    if (level > this.HGBR) wettedAreas(t, this.fuCOutWSfc, this.fuCSepWSfc, this.fuSfc);
-    else wettedAreas(t, this.fuCOutWSfc2, this.fuCSepWSfc2, this.fuSfc2);
+    t.checkLiquid(y, FU);
+    if (t.liquidNew) {
+      t.rhoLiq = fuLiquidDensity(y[FU.liqT]!);
+      t.vLiq = y[FU.liqMass]! / t.rhoLiq;
+      JAVA_POW_IO[0] = t.vLiq;
+      javaPowSeriesStored(this.fuLevel);
+      const level = JAVA_POW_IO[0]!;
+      javaPowersStored(N_COEFF - 1, LEVEL_POWERS);
+      if (level > this.HGBR) wettedAreas(t, this.fuCOutWSfc, this.fuCSepWSfc, this.fuSfc);
+      else wettedAreas(t, this.fuCOutWSfc2, this.fuCSepWSfc2, this.fuSfc2);
+    }
     t.outerGasArea = this.FAWB - t.outerLiqArea;
     t.sepGasArea = this.FTWB - t.sepLiqArea;
   }
@@ -660,14 +698,8 @@ export class TankT1 extends defineModel({
     const xHe = molHe / molSum;
     const xOx = molOx / molSum;
 
-    // Transport properties.
+    // Transport properties, heat capacities and Prandtl numbers.
     const etaVapour = (-1.241265 + 8.57137e-3 * tGas) * 1e-5;
-    const tl = LIQUID_T_POWERS;
-    JAVA_POW_IO[0] = tLiq;
-    javaPowersStored(4, tl);
-    const tLiq2 = tLiq * tLiq;
-    let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * tLiq2;
-    etaLiq = etaLiq - 3.234e-10 * tl[3]! + 1.966e-13 * tl[4]!;
     const he = this.heOx;
     he.pPa = pHe;
     he.tK = tGas;
@@ -675,26 +707,31 @@ export class TankT1 extends defineModel({
     let etaGas = he.eta * xHe * SQRT_M_HELIUM;
     etaGas = etaGas + etaVapour * xOx * SQRT_M_OXIDIZER;
     etaGas = etaGas / (xHe * SQRT_M_HELIUM + xOx * SQRT_M_OXIDIZER);
-    const lamLiq = -0.13791 + 2.3304e-3 * tLiq - 4.7897e-6 * tLiq2;
     const lamVapour = 0.08223 - 2.026e-4 * tGas;
     const lamGas = lamVapour * xOx + he.lambda * xHe;
-
-    // Heat capacities and Prandtl numbers.
-    let cpLiq = -1.78232e4 + 1.9312e2 * tLiq - 0.65038 * tLiq2;
-    cpLiq = cpLiq + 7.4106e-4 * tl[3]!;
-    t.cpLiq = cpLiq;
     const cpVapour = 361.7617 + 2.035667 * tGas - 1.248147e-3 * (tGas * tGas);
     t.cvGasTotal = mdo * (cpVapour - R_OX_VAPOUR) + mHe * CV_HELIUM;
     const cpGas = (CP_HELIUM * mHe + cpVapour * mdo) / (mHe + mdo);
     const prGas = (cpGas * etaGas) / lamGas;
-    const prLiq = (cpLiq * etaLiq) / lamLiq;
+    if (t.liquidNew) {
+      const tl = LIQUID_T_POWERS;
+      JAVA_POW_IO[0] = tLiq;
+      javaPowersStored(4, tl);
+      const tLiq2 = tLiq * tLiq;
+      let etaLiq = 7.533e-3 - 6.167e-5 * tLiq + 2.055e-7 * tLiq2;
+      etaLiq = etaLiq - 3.234e-10 * tl[3]! + 1.966e-13 * tl[4]!;
+      const lamLiq = -0.13791 + 2.3304e-3 * tLiq - 4.7897e-6 * tLiq2;
+      let cpLiq = -1.78232e4 + 1.9312e2 * tLiq - 0.65038 * tLiq2;
+      cpLiq = cpLiq + 7.4106e-4 * tl[3]!;
+      t.cpLiq = cpLiq;
+      t.nueLiq = etaLiq / t.rhoLiq;
+      t.prLiq = (cpLiq * etaLiq) / lamLiq;
+      t.lamLiq = lamLiq;
+    }
     t.charLen = this.CHARMO;
     t.nueGas = etaGas / rhoGas;
     t.prGas = prGas;
     t.lamGas = lamGas;
-    t.nueLiq = etaLiq / t.rhoLiq;
-    t.prLiq = prLiq;
-    t.lamLiq = lamLiq;
     heatFlows(t, y, OX);
   }
 
@@ -705,26 +742,26 @@ export class TankT1 extends defineModel({
     he.pPa = y[FU.p]!;
     he.tK = y[FU.gasT]!;
     updateHelium(he);
-    const tLiq2 = tLiq * tLiq;
-    const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * tLiq2;
-    let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * tLiq2;
-    JAVA_POW_IO[0] = tLiq;
-    javaPowIntStored(3);
-    etaLiq = etaLiq - 1.40667e-6 * JAVA_POW_IO[0]!;
-    det.IO[0] = 10;
-    det.IO[1] = etaLiq;
-    det.powStored();
-    etaLiq = det.IO[0]!;
-    t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * tLiq2;
-    const prGas = (CP_HELIUM * he.eta) / he.lambda;
-    const prLiq = (t.cpLiq * etaLiq) / lamLiq;
+    if (t.liquidNew) {
+      const tLiq2 = tLiq * tLiq;
+      const lamLiq = 0.14246 + 9.211e-4 * tLiq - 1.9029e-6 * tLiq2;
+      let etaLiq = 36.77076 - 0.385516 * tLiq + 1.263832e-3 * tLiq2;
+      JAVA_POW_IO[0] = tLiq;
+      javaPowIntStored(3);
+      etaLiq = etaLiq - 1.40667e-6 * JAVA_POW_IO[0]!;
+      det.IO[0] = 10;
+      det.IO[1] = etaLiq;
+      det.powStored();
+      etaLiq = det.IO[0]!;
+      t.cpLiq = 2.7331e3 - 7.2365e-2 * tLiq + 2.4762e-3 * tLiq2;
+      t.nueLiq = etaLiq / t.rhoLiq;
+      t.prLiq = (t.cpLiq * etaLiq) / lamLiq;
+      t.lamLiq = lamLiq;
+    }
     t.charLen = this.CHARMB;
     t.nueGas = he.nue;
-    t.prGas = prGas;
+    t.prGas = (CP_HELIUM * he.eta) / he.lambda;
     t.lamGas = he.lambda;
-    t.nueLiq = etaLiq / t.rhoLiq;
-    t.prLiq = prLiq;
-    t.lamLiq = lamLiq;
     heatFlows(t, y, FU);
   }
 
