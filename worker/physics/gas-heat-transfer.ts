@@ -46,16 +46,25 @@ export function gasWallAlpha(re: number, he: HeliumProps, d: number, l: number, 
   ALPHA_IO[0] = re;
   ALPHA_IO[1] = d;
   ALPHA_IO[2] = l;
+  ALPHA_IO[3] = lengthFactor(d, l);
   gasWallAlphaStored(he, log, source, quirks);
   return ALPHA_IO[0]!;
 }
 
+/** (d/l)^(2/3), Gnielinski's length term: a line computes it once for its geometry. */
+export function lengthFactor(d: number, l: number): number {
+  det.IO[0] = d / l;
+  det.powWithStored(Y_TWO_THIRDS);
+  return det.IO[0]!;
+}
+
 /**
- * Re, d and l in, α out (ALPHA_IO[0]). gasWallAlpha is small enough for V8 to inline and the body
- * is not, so no double crosses the body's call (each would be boxed); hot callers write ALPHA_IO
- * and call the body themselves, which holds even where V8 chose not to inline the wrapper.
+ * Re, d, l and lengthFactor(d, l) in, α out (ALPHA_IO[0]). gasWallAlpha is small enough for V8
+ * to inline and the body is not, so no double crosses the body's call (each would be boxed); hot
+ * callers write ALPHA_IO and call the body themselves, which holds even where V8 chose not to
+ * inline the wrapper.
  */
-export const ALPHA_IO = new Float64Array(3);
+export const ALPHA_IO = new Float64Array(4);
 
 export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string | undefined, quirks: HeatTransferQuirks): void {
   const d = ALPHA_IO[1]!;
@@ -95,9 +104,7 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
     io[0] = pr;
     det.powWithStored(Y_TWO_THIRDS);
     prPow = io[0]!;
-    io[0] = d / l;
-    det.powWithStored(Y_TWO_THIRDS);
-    lengthPow = io[0]!;
+    lengthPow = ALPHA_IO[3]!;
   }
   const nu = (((xi / 8) * (r - 1000) * pr) / (1 + 12.7 * Math.sqrt(xi / 8) * (prPow - 1))) * (1 + lengthPow);
   ALPHA_IO[0] = (nu * he.lambda) / d;
@@ -111,7 +118,12 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
  */
 export function heatToGas(alphaArea: number, tWall: number, tGas: number, mdot: number): number {
   const c = mdot * CP_HELIUM;
-  return c > 0 ? c * (tWall - tGas) * -det.expm1(-alphaArea / c) : 0;
+  return c > 0 ? c * (tWall - tGas) * heatShare(alphaArea, c) : 0;
+}
+
+/** 1 − e^(−αA/(ṁ·cp)) for c = ṁ·cp > 0: the share of the wall–gas difference the flow takes up. */
+function heatShare(alphaArea: number, c: number): number {
+  return -det.expm1(-alphaArea / c);
 }
 
 /** What marchWallHeat reads and writes of a gas line with wall segments. */
@@ -138,9 +150,12 @@ export function marchWallHeat(line: WallMarch): void {
   const q = line.qHFlow;
   const mdot = line.mfin;
   const alphaArea = (line.alfa * Math.PI * line.innerDiameter * line.length) / walls.length;
+  // heatToGas segment by segment, its share (an expm1) the same for all of them
+  const c = mdot * CP_HELIUM;
+  const share = c > 0 ? heatShare(alphaArea, c) : 0;
   let t = line.tstatin;
   for (let j = 0; j < walls.length; j++) {
-    q[j] = heatToGas(alphaArea, walls[j]!, t, mdot);
+    q[j] = c > 0 ? c * (walls[j]! - t) * share : 0;
     t = t + q[j]! / (mdot * CP_HELIUM);
   }
   line.tstatin = t;

@@ -7,7 +7,7 @@ import type { Access, PortFields, PortSpec, VariableFields } from '../../kernel/
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
 import { heliumState } from '../../physics/helium.js';
-import { ALPHA_IO, gasWallAlphaStored } from '../../physics/gas-heat-transfer.js';
+import { ALPHA_IO, gasWallAlphaStored, lengthFactor } from '../../physics/gas-heat-transfer.js';
 
 /**
  * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
@@ -78,6 +78,10 @@ export abstract class GasLineElement extends Model {
   alfa = 0;
   /** Helium properties of the last evaluation, reused to avoid allocation. */
   protected readonly gas = heliumState();
+  /** lengthFactor (Gnielinski's (d/l)^(2/3)) of the diameter and length it was computed for. */
+  private lengthTerm = 0;
+  private lengthTermD = NaN;
+  private lengthTermL = NaN;
 
   /** Copies the inlet state into pin/tin/mfin; returns the fluid. */
   protected readInlet(): string | null {
@@ -102,8 +106,17 @@ export abstract class GasLineElement extends Model {
    * argument: a call V8 does not inline boxes every double it passes.
    */
   protected updateAlfa(): void {
-    ALPHA_IO[1] = this.innerDiameter;
-    ALPHA_IO[2] = this.length;
+    const d = this.innerDiameter;
+    const l = this.length;
+    // the geometry can be set between steps
+    if (!Object.is(d, this.lengthTermD) || !Object.is(l, this.lengthTermL)) {
+      this.lengthTerm = lengthFactor(d, l);
+      this.lengthTermD = d;
+      this.lengthTermL = l;
+    }
+    ALPHA_IO[1] = d;
+    ALPHA_IO[2] = l;
+    ALPHA_IO[3] = this.lengthTerm;
     gasWallAlphaStored(this.gas, this.ctx.log, this.name, this.ctx.quirks);
     this.alfa = ALPHA_IO[0]!;
   }
