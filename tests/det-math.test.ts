@@ -164,6 +164,18 @@ describe('det-math is stdlib bit for bit', () => {
     expect(firstMismatch(xs, det.log10, stdlibLog10)).toBeUndefined();
   });
 
+  it('log10 in runs of one exponent (the exponent it tries first), around its reduction boundary', () => {
+    // the significand tops next to 0x6a09c (where k steps up), 1 and 2 − ulp, for every exponent,
+    // each run asked after a run of another exponent
+    const next = generator(9);
+    const tops = [0, 1, 0x6a09a, 0x6a09b, 0x6a09c, 0x6a09d, 0x80000, 0xffffe, 0xfffff];
+    const xs: number[] = [];
+    for (let high = 0x00100000; high < 0x7ff00000; high += 0x00100000) {
+      for (const top of tops) for (const low of [0, 1, next(), 0xffffffff]) xs.push(fromBits(high + top, low));
+    }
+    expect(firstMismatch(Float64Array.from(xs), det.log10, stdlibLog10)).toBeUndefined();
+  });
+
   it('powExponents refuses the exponents pow answers by a shortcut', () => {
     for (const y of [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, NaN, Infinity, -Infinity, 2 ** 31 + 2 ** 11]) {
       expect(() => det.powExponents(0.7, y), String(y)).toThrow(/special exponent/);

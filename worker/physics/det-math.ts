@@ -411,15 +411,29 @@ const LOG10_2_LO = 3.69423907715893078616e-13;
 /** IO[0] = log10 IO[0] (FreeBSD's e_log10.c as stdlib ports it: log1p's kernel, in extra precision). */
 export function log10Stored(): void {
   const x = IO[0]!;
-  F64[0] = x;
-  const high = U32[1]! | 0;
-  if (!(x > 0) || high < 0x00100000 || high >= EXP_MASK_HIGH || x === 1) {
-    IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞, and 1 (exactly 0)
+  // x = 2^e·m with m in [1, 2), for the exponent e of the last call where it fits (the friction
+  // factor's iterations keep it): no word is read, which would wait on store forwarding.
+  let e = log10Exponent;
+  let m = x * POW2[1024 - e]!;
+  if (!(m >= 1 && m < 2)) {
+    if (!(x >= 2.2250738585072014e-308 && x < Infinity)) {
+      IO[0] = stdlibLog10(x); // ≤ 0, NaN, subnormal, ∞
+      return;
+    }
+    F64[0] = x;
+    e = ((U32[1]! | 0) >> 20) - 1023;
+    log10Exponent = e;
+    m = x * POW2[1024 - e]!;
+  }
+  if (x === 1) {
+    IO[0] = 0;
     return;
   }
-  splitLog();
-  const f = IO[1]!;
-  const k = SPLIT[0]!;
+  // fdlibm's reduction (splitLog) from m: k is e + 1 where m's top 20 fraction bits reach
+  // 0x6a09c (1 + f beyond √2), and f = x·2^-k − 1, m/2 − 1 then (exact)
+  const past = m >= SQRT2_HIGH;
+  const k = past ? e + 1 : e;
+  const f = (past ? m * 0.5 : m) - 1;
   const hfsq = 0.5 * f * f;
   const s = f / (2 + f);
   const r = s * (hfsq + logSeries(s));
@@ -433,6 +447,11 @@ export function log10Stored(): void {
   const w = y2 + valHi;
   IO[0] = valLo + (y2 - w + valHi) + w;
 }
+
+/** The exponent log10Stored tries first. */
+let log10Exponent = 0;
+/** 1 + 0x6a09c·2^-20: where fdlibm's (hx + 0x95f64) & 0x100000 turns on. */
+const SQRT2_HIGH = 1 + 0x6a09c * 2 ** -20;
 
 // ---- pow ---------------------------------------------------------------------------------
 
