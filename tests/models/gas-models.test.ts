@@ -1,4 +1,4 @@
-import { OSK37_QUIRKS } from '../../worker/kernel/profile.js';
+import { CORRECTED_QUIRKS, OSK37_QUIRKS, type Quirks } from '../../worker/kernel/profile.js';
 import { describe, expect, it } from 'vitest';
 import { BASE_VARIABLES, type Model, type ModelClass, type ModelContext } from '../../worker/kernel/model.js';
 import { FluidPort } from '../../worker/kernel/ports.js';
@@ -61,14 +61,14 @@ const PORT_FIELDS = [
   'boundaryMassflow',
 ] as const;
 
-function context(log = new SimLog()): ModelContext {
-  return { time: new TimeHandler(), log, epsrel: 0.05, epsabs: 0.05, quirks: OSK37_QUIRKS, models: [] };
+function context(log = new SimLog(), quirks: Quirks = OSK37_QUIRKS): ModelContext {
+  return { time: new TimeHandler(), log, epsrel: 0.05, epsabs: 0.05, quirks, models: [] };
 }
 
 type Fields = Record<string, unknown>;
 
-function create(cls: ModelClass, name: string, log?: SimLog): Model {
-  const m = new cls(name, context(log));
+function create(cls: ModelClass, name: string, log?: SimLog, quirks?: Quirks): Model {
+  const m = new cls(name, context(log, quirks));
   for (const p of Object.keys(cls.descriptor.ports)) (m as unknown as Fields)[p] = new FluidPort(`${name}.${p}`, 'PureGasPort');
   return m;
 }
@@ -350,6 +350,35 @@ describe('PipeT1', () => {
     m.iterationStep();
     expect(m.tout - m.tin).toBeGreaterThan(10);
     expect(seen).toEqual(Array(2).fill("info 05_Pipe: Temp. change > 10 deg. in pipe '05_Pipe'"));
+  });
+
+  it('gets the friction factor and alfa of a repeated inlet again, OSK\'s line included, and follows a new roughness or length', () => {
+    const pipe = (k: number, l: number, log = new SimLog()): PipeT1 => {
+      const m = create(PipeT1, 'p', log, CORRECTED_QUIRKS) as PipeT1;
+      Object.assign(m, { length: l, specificMass: 0.6, innerDiameter: 0.0085, specificHeatCapacity: 500, surfaceRoughness: k });
+      m.temperatures.fill(300);
+      m.init();
+      m.inputPort.setOutput('Helium', 2e7, 290, 0.5);
+      m.iterationStep();
+      return m;
+    };
+    const log = new SimLog('info');
+    const seen: string[] = [];
+    log.addSink((x) => seen.push(x.text));
+    const m = pipe(1e-6, 2.5, log);
+    const first = [m.pout, m.tout, m.alfa];
+    m.iterationStep();
+    expect([m.pout, m.tout, m.alfa]).toEqual(first);
+    // Re ≈ 4e6 is clamped, and said so in each iteration
+    expect(seen).toEqual(Array(2).fill('Re number exceeding upper limit'));
+    m.surfaceRoughness = 1e-4;
+    m.iterationStep();
+    expect(m.pout).toBe(pipe(1e-4, 2.5).pout);
+    expect(m.pout).not.toBe(first[0]);
+    m.length = 1;
+    m.iterationStep();
+    expect(m.alfa).toBe(pipe(1e-4, 1).alfa);
+    expect(m.alfa).not.toBe(first[2]);
   });
 
   it.each(['02_Pipe', '05_Pipe', '09_Pipe', '16_Pipe'])('%s pressure drop at step 3 is the Java one', (name) => {

@@ -14,6 +14,8 @@ export interface HeatTransferQuirks {
 
 /** Reynolds numbers above this are clamped (with an INFO log). */
 export const RE_MAX = 2e6;
+/** OSK's info line at each clamped Re. */
+export const RE_CLAMPED = 'Re number exceeding upper limit';
 /** Below this the flow counts as laminar for heat transfer ... */
 export const RE_TURBULENT = 2300;
 /**
@@ -73,7 +75,7 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
   // Re is clamped in ALPHA_IO itself: a local that is either a computed Re or a module constant
   // would be kept tagged by V8, boxing every Re.
   if (ALPHA_IO[0]! > RE_MAX) {
-    log.info('Re number exceeding upper limit', source);
+    log.info(RE_CLAMPED, source);
     ALPHA_IO[0] = RE_MAX;
   } else if (ALPHA_IO[0]! < RE_TURBULENT) {
     if (!quirks.laminarNoHeatTransfer) {

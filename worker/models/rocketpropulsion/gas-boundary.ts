@@ -7,7 +7,7 @@ import type { Access, PortFields, PortSpec, VariableFields } from '../../kernel/
 import type { FluidPort } from '../../kernel/ports.js';
 import type { SimLog } from '../../kernel/log.js';
 import { heliumState } from '../../physics/helium.js';
-import { ALPHA_IO, gasWallAlphaStored, lengthFactor } from '../../physics/gas-heat-transfer.js';
+import { ALPHA_IO, RE_CLAMPED, RE_MAX, gasWallAlphaStored, lengthFactor } from '../../physics/gas-heat-transfer.js';
 
 /**
  * True (after logging OSK's messages) if the downstream side demands a pressure or temperature,
@@ -82,6 +82,11 @@ export abstract class GasLineElement extends Model {
   private lengthTerm = 0;
   private lengthTermD = NaN;
   private lengthTermL = NaN;
+  /** The alfa of the last evaluation, and the Re, η and λ it is for. */
+  private alfaOf = 0;
+  private alfaRe = NaN;
+  private alfaEta = NaN;
+  private alfaLambda = NaN;
 
   /** Copies the inlet state into pin/tin/mfin; returns the fluid. */
   protected readInlet(): string | null {
@@ -113,12 +118,26 @@ export abstract class GasLineElement extends Model {
       this.lengthTerm = lengthFactor(d, l);
       this.lengthTermD = d;
       this.lengthTermL = l;
+      this.alfaRe = NaN;
+    }
+    // A function of Re and the gas's η and λ for a geometry: a mesh pass that brings the same
+    // inlet again (about half of them in an OSK 3.7 burn) gets the same alfa, and OSK's line.
+    const re = ALPHA_IO[0]!;
+    const he = this.gas;
+    if (Object.is(re, this.alfaRe) && Object.is(he.eta, this.alfaEta) && Object.is(he.lambda, this.alfaLambda)) {
+      if (re > RE_MAX) this.ctx.log.info(RE_CLAMPED, this.name);
+      this.alfa = this.alfaOf;
+      return;
     }
     ALPHA_IO[1] = d;
     ALPHA_IO[2] = l;
     ALPHA_IO[3] = this.lengthTerm;
-    gasWallAlphaStored(this.gas, this.ctx.log, this.name, this.ctx.quirks);
+    gasWallAlphaStored(he, this.ctx.log, this.name, this.ctx.quirks);
     this.alfa = ALPHA_IO[0]!;
+    this.alfaOf = this.alfa;
+    this.alfaRe = re;
+    this.alfaEta = he.eta;
+    this.alfaLambda = he.lambda;
   }
 
   /**
