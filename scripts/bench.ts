@@ -111,6 +111,9 @@ const inProcessProfile = (p: SimulationProfile) => (p.name === 'corrected' ? wit
 function warmRun(xml: string, file: string, steps: number, profile: SimulationProfile): number {
   const sim = loadSimulation(xml, file, { sets: [MJD_PIN], log: new SimLog('error'), profile });
   sim.onTable(() => undefined);
+  // The load's garbage and the new system itself fill the young generation: collected now, the
+  // copying of the system out of it (1–3 ms, a cost of the load) is not timed as steps.
+  globalThis.gc?.({ type: 'minor' });
   const t0 = performance.now();
   sim.start();
   for (let i = 0; i < steps; i++) sim.step();
