@@ -89,6 +89,9 @@ export class PipeT1 extends defineModel(
   /** laminarBound of the roughness it was computed for (the roughness can be set between steps). */
   private boundRoughness = NaN;
   private reBound = 0;
+  /** The friction factor of the last iteration and the Re it is for. */
+  private friction = 0;
+  private frictionRe = NaN;
   /** OSK's info line when the gas warms by more than 10 K here: made once (in a burn it fires every iteration). */
   private readonly warmingMessage = `Temp. change > 10 deg. in pipe '${this.name}'`;
 
@@ -139,12 +142,19 @@ export class PipeT1 extends defineModel(
     if (!Object.is(this.surfaceRoughness, this.boundRoughness)) {
       this.boundRoughness = this.surfaceRoughness;
       this.reBound = laminarBound(this.surfaceRoughness);
+      this.frictionRe = NaN;
     }
-    FRICTION_IO[0] = re;
-    FRICTION_IO[1] = this.surfaceRoughness;
-    FRICTION_IO[2] = this.reBound;
-    frictionFactorStored();
-    const zeta = (FRICTION_IO[0]! * this.length) / d;
+    // A function of Re and the roughness alone: a mesh pass that brings the same inlet again
+    // (about half of them in an OSK 3.7 burn) gets the same factor.
+    if (!Object.is(re, this.frictionRe)) {
+      FRICTION_IO[0] = re;
+      FRICTION_IO[1] = this.surfaceRoughness;
+      FRICTION_IO[2] = this.reBound;
+      frictionFactorStored();
+      this.friction = FRICTION_IO[0]!;
+      this.frictionRe = re;
+    }
+    const zeta = (this.friction * this.length) / d;
     this.pout = this.pin - (he.rho / 2) * (v * v) * zeta;
 
     ALPHA_IO[0] = re;
