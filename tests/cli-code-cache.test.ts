@@ -3,7 +3,6 @@
  * directory, and with a missing, stale, damaged or rejected cache (only slower).
  */
 import { spawnSync } from 'node:child_process';
-import { createHash } from 'node:crypto';
 import { copyFileSync, existsSync, mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeEach, describe, expect, it } from 'vitest';
@@ -33,7 +32,8 @@ function run(cwd: string, nodeFlags: readonly string[] = []): { status: number |
 
 // The same length as the built bundle: V8 alone would take the cache for it.
 const edited = Buffer.from(built.toString().replace('s simulated, ', 'S SIMULATED, '));
-const sha1 = (b: Buffer) => createHash('sha1').update(b).digest();
+/** V8's part of the cache, after the copy of the bundle it was made from. */
+const v8Data = builtCache.subarray(built.length);
 
 const reference = (() => {
   writeFileSync(bundle, built);
@@ -55,20 +55,25 @@ describe('osk-sim code cache', () => {
 
   it('is taken by V8: the cache is the code (with a forged header, the old text runs)', () => {
     writeFileSync(bundle, edited);
-    writeFileSync(cache, Buffer.concat([sha1(edited), builtCache.subarray(20)]));
+    writeFileSync(cache, Buffer.concat([edited, v8Data]));
     expect(run(copy).stderr).toMatch(/ s simulated, /);
   });
 
   it('is not used for a bundle it was not made from, even one of the same length', () => {
-    expect(builtCache.subarray(0, 20).equals(sha1(built))).toBe(true);
+    expect(builtCache.subarray(0, built.length).equals(built)).toBe(true);
     writeFileSync(bundle, edited);
+    expect(run(copy).stderr).toMatch(/ S SIMULATED, /);
+    // Nor with the copy alone (no V8 data after it).
+    writeFileSync(cache, edited);
     expect(run(copy).stderr).toMatch(/ S SIMULATED, /);
   });
 
   it('runs without a cache, with a damaged one, and under other V8 flags (V8 rejects the cache)', () => {
     rmSync(cache);
     expect(run(copy).table).toBe(reference.table);
-    writeFileSync(cache, Buffer.concat([builtCache.subarray(0, 20), Buffer.alloc(5000, 7)]));
+    writeFileSync(cache, Buffer.concat([built, Buffer.alloc(5000, 7)]));
+    expect(run(copy).table).toBe(reference.table);
+    writeFileSync(cache, builtCache.subarray(0, built.length + 1000));
     expect(run(copy).table).toBe(reference.table);
     writeFileSync(cache, builtCache.subarray(0, 1000));
     expect(run(copy).table).toBe(reference.table);
