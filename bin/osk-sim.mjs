@@ -16,6 +16,11 @@ const { dirname } = require('node:path');
 const { fileURLToPath } = require('node:url');
 const { Script } = require('node:vm');
 
+// A young generation that does not grow: on a VM each new page costs a fault (~10 us; ~1,400
+// fewer in a 731-step run), and what a run allocates dies young, so the extra scavenges are
+// cheap. Set before the compile: the code cache is only taken under the flags it was made with.
+require('node:v8').setFlagsFromString('--semi-space-growth-factor=1');
+
 const bundle = fileURLToPath(new URL('../dist/osk-sim.cjs', import.meta.url));
 const cacheFile = `${bundle}.cache`;
 let bytes;
