@@ -15,7 +15,8 @@ const EXTERNAL = ['bufferutil', 'utf-8-validate', 'bullmq', 'ioredis'];
 // the bundle's text. Each is a bundle of its own, dist/lib-<name>.cjs, that the CLI bundle requires
 // when such a mode imports it, so a run neither reads nor compares nor deserialises them.
 const LAZY_PACKAGES = ['ajv', 'yaml', 'hyparquet-writer', 'ws'];
-const cjsOptions = { outdir: 'dist', outExtension: { '.js': '.cjs' }, bundle: true, platform: 'node', format: 'cjs', target: 'node20', logLevel: 'warning' };
+// No comments: the text stays ASCII (a one-byte string for V8) and 30 % smaller; names stay.
+const cjsOptions = { outdir: 'dist', outExtension: { '.js': '.cjs' }, bundle: true, platform: 'node', format: 'cjs', target: 'node20', minifyWhitespace: true, logLevel: 'warning' };
 
 // osk-sim is one function expression, which bin/osk-sim.mjs compiles with V8's code cache (ES
 // modules cannot take one in Node 20) and calls with the CommonJS module arguments: the bin does
@@ -25,8 +26,6 @@ await build({
   ...cjsOptions,
   entryPoints: { 'osk-sim': 'src/cli/osk-sim.ts' },
   sourcemap: true,
-  // No comments: the text stays ASCII (a one-byte string for V8) and 30 % smaller; names stay.
-  minifyWhitespace: true,
   // ws's optional native helpers are not installed; ws falls back to JS. BullMQ (and its Redis
   // client) load from node_modules, only for a distributed sweep.
   external: EXTERNAL,
@@ -44,7 +43,7 @@ await build({
   footer: { js: '})' },
 });
 
-await build({ ...cjsOptions, entryPoints: Object.fromEntries(LAZY_PACKAGES.map((p) => [`lib-${p}`, p])), minifyWhitespace: true, external: EXTERNAL });
+await build({ ...cjsOptions, entryPoints: Object.fromEntries(LAZY_PACKAGES.map((p) => [`lib-${p}`, p])), external: EXTERNAL });
 
 await build({
   entryPoints: { bench: 'scripts/bench.ts', 'bench-server': 'scripts/bench-server.ts', 'sweep-thread': 'src/sweep/thread.ts', 'bench-sweep': 'scripts/bench-sweep.ts' },
