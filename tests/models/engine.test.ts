@@ -2,7 +2,7 @@ import { describe, expect, it } from 'vitest';
 import { FluidPort } from '../../worker/kernel/ports.js';
 import { ENGINE_OFF_THRUST, Engine } from '../../worker/models/rocketpropulsion/engine.js';
 import { LOWER_STRATOSPHERE_P0_KPA, OSK37_LOWER_STRATOSPHERE_P0_KPA, nasaAtmosphere, type AmbientState } from '../../worker/physics/atmosphere.js';
-import { javaPow } from '../../worker/physics/java-pow.js';
+import { IO as JAVA_POW_IO, javaPow, javaPowFromBase, newJavaPowBase, setJavaPowBase } from '../../worker/physics/java-pow.js';
 import { loadTrace, traceNumber } from '../helpers/trace.js';
 import { expectState, loadState, testContext } from './propulsion-chain.js';
 
@@ -45,6 +45,21 @@ describe('javaPow (Java Math.pow, correctly rounded)', () => {
     expect(javaPow(-2, -2)).toBe(0.25);
     for (const [x, y] of [[-2, 0.5], [0, -1], [0, 2.5], [NaN, 0], [1, NaN], [Infinity, -1], [1e300, 3], [2, 1e-300]]) {
       expect(javaPow(x!, y!), `${x}^${y}`).toBe(Math.pow(x!, y!));
+    }
+  });
+
+  it('gives the same bits from a stored base (its logarithm taken once) for every exponent', () => {
+    const base = newJavaPowBase();
+    const xs = [0.3, 0.0042, 1.7, 1, 0, -2, 2 ** -1001, 2 ** 1001, NaN, Infinity, ...Array.from({ length: 300 }, (_, i) => 1e-4 * 1.1 ** i)];
+    const ys = [2, 0, 1, 0.5, -0.5, -1.5, 3, -2, 1 / 3, -1 - 1 / 1.2, 0.1667, NaN, Infinity, -Infinity, 1e-300, 800, -800];
+    for (const x of xs) {
+      base[0] = x;
+      setJavaPowBase(base);
+      for (const y of ys) {
+        JAVA_POW_IO[1] = y;
+        javaPowFromBase(base);
+        expect(Object.is(JAVA_POW_IO[0], javaPow(x, y)), `${x}^${y}`).toBe(true);
+      }
     }
   });
 });

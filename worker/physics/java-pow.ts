@@ -268,7 +268,7 @@ export function javaPowStored(): void {
     IO[0] = x * x;
     return;
   }
-  if (y === 0 || y === 1 || x === 1 || !(x > 0) || !Number.isFinite(y) || x < MIN_X || x > MAX_X) {
+  if (y === 0 || y === 1 || !Number.isFinite(y) || !isFastBase(x)) {
     if (x < 0 && Number.isInteger(y) && Number.isFinite(x)) {
       IO[0] = -x;
       javaPowStored();
@@ -282,19 +282,67 @@ export function javaPowStored(): void {
     IO[0] = Math.sqrt(x);
     return;
   }
-  // ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double.
+  OWN_BASE[0] = x;
+  lnOfBase(OWN_BASE);
+  expOfProduct(OWN_BASE);
+}
+
+/** Whether javaPow takes its double-double path for x (for some y). */
+function isFastBase(x: number): boolean {
+  return x > 0 && x !== 1 && x >= MIN_X && x <= MAX_X;
+}
+
+/**
+ * A base for several javaPows: [x, ln x as lh + ll, 1 if x takes the double-double path].
+ * `base[0] = x; setJavaPowBase(base);` once, then `IO[1] = y; javaPowFromBase(base);` leaves
+ * javaPow(x, y) in IO[0], the same bits, for any y: ln x is a function of x alone.
+ */
+export function newJavaPowBase(): Float64Array {
+  return new Float64Array(4);
+}
+
+/** Prepares base (its x in base[0]) for javaPowFromBase. */
+export function setJavaPowBase(base: Float64Array): void {
+  base[3] = isFastBase(base[0]!) ? 1 : 0;
+  if (base[3] === 1) lnOfBase(base);
+}
+
+/** IO[0] = javaPow(base[0], IO[1]), with setJavaPowBase's ln of the base. */
+export function javaPowFromBase(base: Float64Array): void {
+  const y = IO[1]!;
+  if (base[3] === 0 || y === 2 || y === 0 || y === 1 || y === 0.5 || !Number.isFinite(y)) {
+    IO[0] = base[0]!;
+    javaPowStored();
+    return;
+  }
+  expOfProduct(base);
+}
+
+/** javaPowStored's base. */
+const OWN_BASE = new Float64Array(4);
+
+/** ln x = l0 + δ − δ²/2 with δ = x/exp(l0) − 1, exp(l0) in double-double, into base[1] + base[2]. */
+function lnOfBase(base: Float64Array): void {
+  const x = base[0]!;
   const l0 = det.log(x);
   R[0] = l0;
   R[1] = 0;
   ddExp();
   const d = (x - R[0] - R[1]) / R[0];
   const lh = l0 + (d - 0.5 * d * d);
-  const ll = d - 0.5 * d * d - (lh - l0);
-  twoProd(y, lh);
+  base[1] = lh;
+  base[2] = d - 0.5 * d * d - (lh - l0);
+}
+
+/** IO[0] = exp(y·ln x) for y = IO[1] and ln x in base, rounded once (Math.pow at the edges). */
+function expOfProduct(base: Float64Array): void {
+  const y = IO[1]!;
+  twoProd(y, base[1]!);
+  const ll = base[2]!;
   const ph = R[0] + (R[1] + y * ll);
   const pl = R[1] + y * ll - (ph - R[0]);
   if (!(Math.abs(ph) <= MAX_EXP_ARG)) {
-    IO[0] = det.pow(x, y);
+    IO[0] = det.pow(base[0]!, y);
     return;
   }
   R[0] = ph;

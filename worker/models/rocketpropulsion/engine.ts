@@ -5,7 +5,7 @@
  */
 import { defineModel, manipulatable, readable, NO_BOUNDARY, STEP_AGAIN, STEP_OK } from '../../kernel/model.js';
 import { nasaAtmosphere } from '../../physics/atmosphere.js';
-import { IO as JAVA_POW_IO, javaPow, javaPowers, javaPowersStored } from '../../physics/java-pow.js';
+import { IO as JAVA_POW_IO, javaPow, javaPowFromBase, javaPowers, javaPowersStored, newJavaPowBase, setJavaPowBase } from '../../physics/java-pow.js';
 
 /** OSK's GLoad.load(): a constant 9.81 m/s². */
 const G_LOAD = 9.81;
@@ -76,15 +76,40 @@ function areaRatioNewtonStep(spuriousTerm: boolean): void {
   const x = NEWTON[0]!;
   const k = NEWTON[1]!;
   const epsOverT1 = NEWTON[2]!;
-  const xPowA = javaPow(x, (k - 1) / k);
-  const xPowB = javaPow(x, -1 / k);
+  // four powers of x and two of u, each base's logarithm taken once (java-pow's bases); the
+  // exponents and powers go through java-pow's IO, so no double crosses a call
+  const io = JAVA_POW_IO;
+  X_BASE[0] = x;
+  setJavaPowBase(X_BASE);
+  io[1] = (k - 1) / k;
+  javaPowFromBase(X_BASE);
+  const xPowA = io[0]!;
+  io[1] = -1 / k;
+  javaPowFromBase(X_BASE);
+  const xPowB = io[0]!;
+  io[1] = -1 - 1 / k;
+  javaPowFromBase(X_BASE);
+  const xPowC = io[0]!;
+  io[1] = (k - 1) / k - 1;
+  javaPowFromBase(X_BASE);
+  const xPowD = io[0]!;
   const u = 1 - xPowA;
-  const uPowHalf = javaPow(u, -0.5);
+  U_BASE[0] = u;
+  setJavaPowBase(U_BASE);
+  io[1] = -0.5;
+  javaPowFromBase(U_BASE);
+  const uPowHalf = io[0]!;
+  io[1] = -1.5;
+  javaPowFromBase(U_BASE);
+  const uPow = io[0]!;
   const f = epsOverT1 - xPowB * uPowHalf;
-  const first = (-1 / k) * javaPow(x, -1 - 1 / k) * uPowHalf;
-  const slope = (spuriousTerm ? epsOverT1 : 0) - first + xPowB * (-((k - 1) / (2 * k)) * javaPow(x, (k - 1) / k - 1) * javaPow(u, -1.5));
+  const first = (-1 / k) * xPowC * uPowHalf;
+  const slope = (spuriousTerm ? epsOverT1 : 0) - first + xPowB * (-((k - 1) / (2 * k)) * xPowD * uPow);
   NEWTON[0] = x - f / slope;
 }
+
+const X_BASE = newJavaPowBase();
+const U_BASE = newJavaPowBase();
 
 /** x, κ and ε/t1 into areaRatioNewtonStep, the next x out (NEWTON[0]): no double crosses its call. */
 const NEWTON = new Float64Array(3);
