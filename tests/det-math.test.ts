@@ -184,6 +184,20 @@ describe('det-math is stdlib bit for bit', () => {
     expect(() => det.powExponents()).toThrow(/1 to 8 exponents/);
   });
 
+  it('setPowExponent takes a variable exponent into a set, unless pow answers it by a shortcut', () => {
+    const e = det.powExponents(0.75, 0.75);
+    const before = Float64Array.from(e);
+    for (const y of [0, -0, 1, -1, 2, 3, 4, 0.5, -0.5, NaN, Infinity, -Infinity, 2 ** 31 + 2 ** 11]) {
+      det.IO[1] = y;
+      expect(det.setPowExponent(e, 1), String(y)).toBe(false);
+      expect(e).toEqual(before);
+    }
+    det.IO[1] = -7.6351;
+    expect(det.setPowExponent(e, 1)).toBe(true);
+    expect(e.subarray(3)).toEqual(det.powExponents(-7.6351));
+    expect(e.subarray(0, 3)).toEqual(before.subarray(0, 3));
+  });
+
   it('pow, over the exponents the kernel uses, random ones and the special operands', () => {
     // constant exponents of the call sites (helium, heat transfer, bottle, tank, java-pow), and integers
     const kernelY = [0.75, 2 / 3, 0.15, 0.2498126, 0.618, -0.3286, -7.6351, 0.4489, 0.345, 0.33333, -2, 5, 0.8, 0.4, 0.3];

@@ -554,14 +554,25 @@ export function powExponents(...ys: number[]): PowExponents {
   if (ys.length < 1 || ys.length > MAX_EXPONENTS) throw new Error(`det-math: 1 to ${MAX_EXPONENTS} exponents, not ${ys.length}`);
   const e = new Float64Array(3 * ys.length);
   ys.forEach((y, k) => {
-    splitExponent(y, e, k);
     IO[1] = y;
-    // a base that takes the general case for every exponent but the special ones
-    POW_BASE[0] = 3;
-    if (powSpecial(POW_BASE)) throw new Error(`det-math: ${y} is a special exponent of pow`);
+    if (!setPowExponent(e, k)) throw new Error(`det-math: ${y} is a special exponent of pow`);
   });
   return e;
 }
+
+/**
+ * Exponent k of e becomes y = IO[1] (a variable one, split here), if y is in pow's general case
+ * for every general base; if not (false), e is left as it was and the caller takes pow itself.
+ * IO[0] may change.
+ */
+export function setPowExponent(e: PowExponents, k: number): boolean {
+  // a base that takes the general case for every exponent but the special ones
+  if (powSpecial(GENERAL_BASE)) return false;
+  splitExponent(IO[1]!, e, k);
+  return true;
+}
+
+const GENERAL_BASE = Float64Array.of(3, 0, 0);
 
 function splitExponent(y: number, e: PowExponents, k: number): void {
   e[3 * k] = y;

@@ -57,7 +57,10 @@ const PRED = det.newPowBase();
 const TRED_EXPONENTS = det.powExponents(0.618, -0.3286, -7.6351, 0.4489);
 const TRED_POWS = new Float64Array(4);
 const Y_FQ0 = det.powExponents(0.2498126);
-const Y_E = det.powExponents(1.3088);
+/** pred's three exponents, evaluated together: 1.3088, then f and d, set each time. */
+const PRED_EXPONENTS = new Float64Array(9);
+PRED_EXPONENTS.set(det.powExponents(1.3088));
+const PRED_POWS = new Float64Array(3);
 
 /**
  * Real-gas factor of the compressibility Z = 1 + FAKTOR(T)·p[bar] (manual eqs. 11.4/11.5).
@@ -169,14 +172,20 @@ function heliumAtState(r: HeliumState): void {
   const f = 0.9425 * io[0]!;
   PRED[0] = pred;
   det.setPowBase(PRED);
-  det.powsFromBase(PRED, Y_E, io);
-  const predE = io[0]!;
+  const pows = PRED_POWS;
   io[1] = f;
-  det.powFromBase(PRED);
-  const predF = io[0]!;
+  const fGeneral = det.setPowExponent(PRED_EXPONENTS, 1);
   io[1] = d;
-  det.powFromBase(PRED);
-  const xi = xi0 * (1 + (a * predE) / (b * predF + 1 / (1 + c * io[0]!)));
+  if (fGeneral && det.setPowExponent(PRED_EXPONENTS, 2)) det.powsFromBase(PRED, PRED_EXPONENTS, pows);
+  else {
+    // f or d is one of pow's shortcut exponents: one by one
+    for (let k = 0; k < 3; k++) {
+      io[1] = k === 0 ? PRED_EXPONENTS[0]! : k === 1 ? f : d;
+      det.powFromBase(PRED);
+      pows[k] = io[0]!;
+    }
+  }
+  const xi = xi0 * (1 + (a * pows[0]!) / (b * pows[1]! + 1 / (1 + c * pows[2]!)));
   io[0] = xi / xi0;
   det.logStored();
   const lnXi = io[0]!;
