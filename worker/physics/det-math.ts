@@ -568,13 +568,15 @@ export function powExponents(...ys: number[]): PowExponents {
 export function setPowExponent(e: PowExponents, k: number): boolean {
   // a base that takes the general case for every exponent but the special ones
   if (powSpecial(GENERAL_BASE)) return false;
-  splitExponent(IO[1]!, e, k);
+  splitExponent(e, k);
   return true;
 }
 
 const GENERAL_BASE = Float64Array.of(3, 0, 0);
 
-function splitExponent(y: number, e: PowExponents, k: number): void {
+/** Exponent k of e becomes y = IO[1], split (no double crosses the call: it would be boxed). */
+function splitExponent(e: PowExponents, k: number): void {
+  const y = IO[1]!;
   e[3 * k] = y;
   F64[0] = y;
   U32[0] = 0;
@@ -588,7 +590,7 @@ const VARIABLE_EXPONENT = new Float64Array(3);
 
 /** IO[0] = base[0]^IO[1] from log2Base's t1 + t2, for x and y in the general case (powSpecial). */
 function exp2Base(base: Float64Array): void {
-  splitExponent(IO[1]!, VARIABLE_EXPONENT, 0);
+  splitExponent(VARIABLE_EXPONENT, 0);
   exp2Exponents(base, VARIABLE_EXPONENT, IO);
 }
 
