@@ -120,12 +120,7 @@ export function gasWallAlphaStored(he: HeliumProps, log: SimLog, source: string 
  */
 export function heatToGas(alphaArea: number, tWall: number, tGas: number, mdot: number): number {
   const c = mdot * CP_HELIUM;
-  return c > 0 ? c * (tWall - tGas) * heatShare(alphaArea, c) : 0;
-}
-
-/** 1 − e^(−αA/(ṁ·cp)) for c = ṁ·cp > 0: the share of the wall–gas difference the flow takes up. */
-function heatShare(alphaArea: number, c: number): number {
-  return -det.expm1(-alphaArea / c);
+  return c > 0 ? c * (tWall - tGas) * -det.expm1(-alphaArea / c) : 0;
 }
 
 /** What marchWallHeat reads and writes of a gas line with wall segments. */
@@ -152,9 +147,9 @@ export function marchWallHeat(line: WallMarch): void {
   const q = line.qHFlow;
   const mdot = line.mfin;
   const alphaArea = (line.alfa * Math.PI * line.innerDiameter * line.length) / walls.length;
-  // heatToGas segment by segment, its share (an expm1) the same for all of them
+  // heatToGas segment by segment; its share 1 − e^(−αA/(ṁ·cp)) is the same for all of them
   const c = mdot * CP_HELIUM;
-  const share = c > 0 ? heatShare(alphaArea, c) : 0;
+  const share = c > 0 ? -det.expm1(-alphaArea / c) : 0;
   let t = line.tstatin;
   for (let j = 0; j < walls.length; j++) {
     q[j] = c > 0 ? c * (walls[j]! - t) * share : 0;

@@ -268,7 +268,7 @@ export function javaPowStored(): void {
     IO[0] = x * x;
     return;
   }
-  if (y === 0 || y === 1 || !Number.isFinite(y) || !isFastBase(x)) {
+  if (y === 0 || y === 1 || !Number.isFinite(y) || !isFastBase(IO, 0)) {
     if (x < 0 && Number.isInteger(y) && Number.isFinite(x)) {
       IO[0] = -x;
       javaPowStored();
@@ -287,8 +287,9 @@ export function javaPowStored(): void {
   expOfProduct(OWN_BASE);
 }
 
-/** Whether javaPow takes its double-double path for x (for some y). */
-function isFastBase(x: number): boolean {
+/** Whether javaPow takes its double-double path for x = a[i] (for some y); the array, not a double, crosses the call. */
+function isFastBase(a: Float64Array, i: number): boolean {
+  const x = a[i]!;
   return x > 0 && x !== 1 && x >= MIN_X && x <= MAX_X;
 }
 
@@ -303,7 +304,7 @@ export function newJavaPowBase(): Float64Array {
 
 /** Prepares base (its x in base[0]) for javaPowFromBase. */
 export function setJavaPowBase(base: Float64Array): void {
-  base[3] = isFastBase(base[0]!) ? 1 : 0;
+  base[3] = isFastBase(base, 0) ? 1 : 0;
   if (base[3] === 1) lnOfBase(base);
 }
 
