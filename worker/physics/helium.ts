@@ -67,14 +67,22 @@ const PRED_POWS = new Float64Array(3);
  * Shared with the bottle's pressure search.
  */
 export function compressibilityFactor(tK: number): number {
-  // pow(T, 2) and pow(T, 3) are T·T and T·T·T in fdlibm, bit for bit (det-math.ts)
-  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * (tK * tK);
-  return f - 4.595341e-12 * (tK * tK * tK);
+  FACTOR_IO[0] = tK;
+  compressibilityFactorStored();
+  return FACTOR_IO[0]!;
 }
 
-/** Fortran SIGN(1, x): +1 for x ≥ 0 (including 0), −1 otherwise. */
-function signOf(x: number): number {
-  return x >= 0 ? 1 : -1;
+/**
+ * FACTOR_IO[0] = FAKTOR(FACTOR_IO[0]): the temperature comes in the array, so that no double
+ * crosses the call from helium's properties (too large for V8 to inline every callee into).
+ */
+const FACTOR_IO = new Float64Array(1);
+
+function compressibilityFactorStored(): void {
+  const tK = FACTOR_IO[0]!;
+  // pow(T, 2) and pow(T, 3) are T·T and T·T·T in fdlibm, bit for bit (det-math.ts)
+  const f = 1.913688e-3 - 8.520942e-6 * tK + 1.358845e-8 * (tK * tK);
+  FACTOR_IO[0] = f - 4.595341e-12 * (tK * tK * tK);
 }
 
 /** Helium properties at (p, T); with `out`, the result is written there (and reused if p, T repeat). */
@@ -155,7 +163,8 @@ function heliumAtState(r: HeliumState): void {
   // pow(v, 2), (v, −1), (v, 4) below are fdlibm's exact shortcuts v·v, 1/v, (v·v)·(v·v) (det-math.ts)
   io[0] = (tred - 12) * (tred - 12);
   det.powWithStored(Y_FQ0);
-  const fq0 = FQ0_BASE * (1 + 0.00385 * io[0]! * signOf(tred - 12));
+  // Fortran SIGN(1, tred − 12): +1 from 0 on
+  const fq0 = FQ0_BASE * (1 + 0.00385 * io[0]! * (tred - 12 >= 0 ? 1 : -1));
   const eta0 = (xi0 * fq0) / XI;
 
   // Pressure correction of the viscosity.
@@ -192,7 +201,9 @@ function heliumAtState(r: HeliumState): void {
   const fq = 1 + (fq0 - 1) * (1 / (xi / xi0) - 0.007 * (lnXi * lnXi * (lnXi * lnXi)));
   r.eta = (xi * fq) / XI;
 
-  r.z = 1.0 + compressibilityFactor(tK) * pBar;
+  FACTOR_IO[0] = tK;
+  compressibilityFactorStored();
+  r.z = 1.0 + FACTOR_IO[0]! * pBar;
   // p is rebuilt from bar as the reference does (pPa/1e5*1e5 need not equal pPa).
   r.rho = (pBar * 1e5) / (R_HELIUM * tK * r.z);
 
