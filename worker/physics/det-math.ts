@@ -708,13 +708,8 @@ export function powStored(): void {
 /** IO[0] = IO[0]^y for powExponents(y) (one exponent), as pow. */
 export function powWithStored(e: PowExponents): void {
   POW_BASE[0] = IO[0]!;
-  if (isGeneralBase(POW_BASE)) {
-    log2Base(POW_BASE);
-    exp2Exponents(POW_BASE, e, IO);
-  } else {
-    IO[1] = e[0]!;
-    powSpecial(POW_BASE);
-  }
+  setPowBase(POW_BASE);
+  powsFromBase(POW_BASE, e, IO);
 }
 
 /**
